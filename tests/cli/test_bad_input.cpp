@@ -576,3 +576,36 @@ TEST_CASE("bad input: an output that cannot be written is an error naming it; no
   std::sort(names.begin(), names.end());
   CHECK(names == std::vector<std::string>{"a_file", "target.json"});
 }
+
+// A vehicle the reader accepts (every value positive) but whose integration blows up: a 1 mg
+// robot under the kinematic controller at 1 ms. The run must end as "diverged" with the time
+// and the variable, and write no NaN or infinity anywhere (issue 10, numerical safety).
+TEST_CASE("bad input: a run that diverges ends as 'diverged' and writes no NaN or infinity", "[cli][bad-input]") {
+  const fs::path work = fresh_directory("diverge");
+  const fs::path vehicle = work / "one_milligram.json";
+  write_text(vehicle, replaced(read_text(source_dir() + "/" + kVehicle), "\"mass\": {\"value\": 20,",
+                               "\"mass\": {\"value\": 1e-6,"));
+  nlohmann::json s = nlohmann::json::parse(read_text(source_dir() + "/" + kScenario));
+  s["vehicle"] = vehicle.string();
+  s["rulebase"] = source_dir() + "/" + kRulebase;
+  write_text(work / "scenario.json", s.dump(2));
+  const fs::path out = work / "out";
+  const RunResult r =
+      run_fuzzynav({"run", (work / "scenario.json").string(), "--controller", "kinematic", "--out", out.string()});
+  INFO(r.err << r.out);
+  CHECK(r.signal == 0);
+  REQUIRE(fs::exists(out / "metrics.json"));
+  const std::string metrics_text = read_text(out / "metrics.json");
+  const auto metrics = nlohmann::json::parse(metrics_text);  // throws on a bare NaN/Infinity token
+  CHECK(metrics["end_reason"] == "diverged");
+  CHECK(metrics["diverged_time_s"].is_number());
+  CHECK(metrics["diverged_time_s"].get<double>() > 0.0);
+  CHECK(metrics["diverged_variable"].is_string());
+  CHECK(!metrics["diverged_variable"].get<std::string>().empty());
+  CHECK(r.out.find("diverged") != std::string::npos);
+  const std::string trace = read_text(out / "trace.csv");
+  CHECK(!trace.empty());
+  const std::regex non_finite("nan|inf", std::regex::icase);
+  CHECK_FALSE(std::regex_search(trace, non_finite));
+  CHECK_FALSE(std::regex_search(metrics_text, non_finite));
+}
