@@ -113,7 +113,7 @@ sim::Scenario vary(const sim::Scenario& base, const vehicle::Params& vehicle, st
 
 }  // namespace
 
-TEST_CASE("soak: randomised worlds never diverge, never sink into walls, keep speeds bounded", "[soak]") {
+TEST_CASE("randomised worlds never diverge, never sink into walls, keep speeds bounded", "[soak]") {
   const long worlds = environment_number("FUZZYNAV_SOAK_WORLDS", 200);
   const auto seed = static_cast<std::uint64_t>(environment_number("FUZZYNAV_SOAK_SEED", 1));
   REQUIRE(worlds >= 1);
