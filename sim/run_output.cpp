@@ -33,6 +33,7 @@ std::vector<MetricField> metric_fields(const Metrics& m) {
   f.push_back(number("sim_time_s", m.sim_time_s));
   f.push_back(number("wall_time_s", m.wall_time_s));
   f.push_back(number("real_time_factor", m.real_time_factor));
+  f.push_back(number("cpu_time_s", m.cpu_time_s));
   for (const RegionDeviation& r : m.regions)
     f.push_back(number("rms_center_deviation_m." + r.name, r.rms_center_deviation_m));
   f.push_back(number("final_distance_to_target_m", m.final_distance_to_target_m));
@@ -49,10 +50,13 @@ std::vector<MetricField> metric_fields(const Metrics& m) {
     f.push_back({"diverged_variable", m.diverged_variable});
   f.push_back({"controller", m.controller});
   f.push_back({"engine", m.engine});
+  f.push_back({"integrator", m.integrator});
   return f;
 }
 
-bool is_wall_clock_metric(std::string_view name) { return name == "wall_time_s" || name == "real_time_factor"; }
+bool is_wall_clock_metric(std::string_view name) {
+  return name == "wall_time_s" || name == "real_time_factor" || name == "cpu_time_s";
+}
 
 namespace {
 
@@ -108,11 +112,27 @@ std::string comparison_json(std::span<const std::pair<std::string, const Metrics
 }
 
 std::vector<std::string> trace_columns() {
-  std::vector<std::string> columns{"t",           "x",           "y",          "yaw",        "speed",
-                                   "lateral_speed", "yaw_rate",  "omega_right", "omega_left", "omega_cmd_right",
-                                   "omega_cmd_left", "slip_right", "slip_left", "slip_angle_right",
-                                   "slip_angle_left", "fx_right", "fx_left",    "fy_right",   "fy_left",
-                                   "fz_right",    "fz_left"};
+  std::vector<std::string> columns{"t",
+                                   "x",
+                                   "y",
+                                   "yaw",
+                                   "speed",
+                                   "lateral_speed",
+                                   "yaw_rate",
+                                   "omega_right",
+                                   "omega_left",
+                                   "omega_cmd_right",
+                                   "omega_cmd_left",
+                                   "slip_right",
+                                   "slip_left",
+                                   "slip_angle_right",
+                                   "slip_angle_left",
+                                   "fx_right",
+                                   "fx_left",
+                                   "fy_right",
+                                   "fy_left",
+                                   "fz_right",
+                                   "fz_left"};
   for (std::string_view name : kNavigatorInputNames) columns.emplace_back(name);
   for (const char* name : {"speed_ref", "yaw_rate_ref", "mu", "mu_estimate", "clearance", "contacts"})
     columns.emplace_back(name);
@@ -169,7 +189,8 @@ std::string trace_csv(const RunResult& result) {
   return out;
 }
 
-void write_run_outputs(const std::filesystem::path& directory, const Scenario& resolved, const RunResult& result) {
+void write_run_outputs(const std::filesystem::path& directory, const Scenario& resolved,
+                       const RunResult& result) {
   ensure_directory(directory);
   // All three are complete strings before the first rename: a failure leaves the old files.
   const std::string metrics = metrics_json(result.metrics);

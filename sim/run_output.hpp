@@ -26,8 +26,21 @@ struct MetricField {
 // "rms_center_deviation_m.<region>".
 std::vector<MetricField> metric_fields(const Metrics& metrics);
 
-// The metrics that depend on the wall clock (left out when comparing two runs' metrics).
+// The metrics that depend on the clock (wall_time_s, real_time_factor, cpu_time_s): left out when
+// comparing two runs' metrics.
 bool is_wall_clock_metric(std::string_view name);
+
+// Removes the clock-dependent metrics from a JSON object of metrics (an nlohmann::json or
+// ordered_json, e.g. a runs.jsonl record), to compare runs that must agree.
+template <typename JsonObject>
+void strip_clock_fields(JsonObject& object) {
+  for (auto it = object.begin(); it != object.end();) {
+    if (is_wall_clock_metric(it.key()))
+      it = object.erase(it);
+    else
+      ++it;
+  }
+}
 
 // metrics.json: one JSON object, two-space indented, in metric_fields order; "regions" is an
 // object {name: {"rms_center_deviation_m", "samples"}}.
@@ -46,6 +59,7 @@ std::vector<std::string> trace_columns();
 // Writes DIR/metrics.json, DIR/trace.csv (if the run has a trace) and DIR/scenario.json (the
 // resolved scenario, paths relative to DIR). Throws OutputError naming a file that cannot be
 // written; a file already there is replaced only once its new content is complete.
-void write_run_outputs(const std::filesystem::path& directory, const Scenario& resolved, const RunResult& result);
+void write_run_outputs(const std::filesystem::path& directory, const Scenario& resolved,
+                       const RunResult& result);
 
 }  // namespace fuzzynav::sim

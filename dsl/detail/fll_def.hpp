@@ -6,6 +6,7 @@
 #include <boost/spirit/home/x3.hpp>
 #include <boost/spirit/home/x3/support/utility/annotate_on_success.hpp>
 
+#include "dsl/detail/config.hpp"
 #include "dsl/detail/error_handler.hpp"
 #include "dsl/detail/fll.hpp"
 #include "dsl/detail/fll_ast.hpp"
@@ -33,10 +34,11 @@ struct text_key_table : x3::symbols<Key> {
 };
 struct tokens_key_table : x3::symbols<Key> {
   tokens_key_table() {
-    add("range", Key::Range)("enabled", Key::Enabled)("lock-range", Key::LockRange)("lock-previous", Key::LockPrevious)(
-        "lock-valid", Key::LockValid)("aggregation", Key::Aggregation)("accumulation", Key::Accumulation)(
-        "conjunction", Key::Conjunction)("disjunction", Key::Disjunction)("implication", Key::Implication)(
-        "defuzzifier", Key::Defuzzifier)("activation", Key::Activation)("default", Key::Default);
+    add("range", Key::Range)("enabled", Key::Enabled)("lock-range", Key::LockRange)(
+        "lock-previous", Key::LockPrevious)("lock-valid", Key::LockValid)("aggregation", Key::Aggregation)(
+        "accumulation", Key::Accumulation)("conjunction", Key::Conjunction)("disjunction", Key::Disjunction)(
+        "implication", Key::Implication)("defuzzifier", Key::Defuzzifier)("activation", Key::Activation)(
+        "default", Key::Default);
   }
 };
 const section_keyword_table section_keywords;
@@ -118,14 +120,14 @@ const auto bad_line_def = nonempty_text[set_bad_line{}];
 const auto directive_def = x3::omit[x3::no_skip[*ascii_blank >> lit("#@") >> &(+key_char >> *ascii_blank >> ':')]] > key >
                            ':' > directive_text;
 
-const auto line_def = section_header | text_property | term_property | tokens_property |
-                      unknown_property | bad_line | x3::attr(fll_ast::Nothing{});
+const auto line_def = section_header | text_property | term_property | tokens_property | unknown_property |
+                      bad_line | x3::attr(fll_ast::Nothing{});
 const auto end_of_line_def = eol | eoi;
 const auto statement_def = directive | (line > end_of_line);
 const auto file_def = *(!eoi >> statement) > eoi;
 
-BOOST_SPIRIT_DEFINE(token, key, term_name, text, nonempty_text,
-                    directive_text, section_header, text_property, term_property,
-                    tokens_property, unknown_property, bad_line, directive, line, end_of_line, statement, file)
+BOOST_SPIRIT_DEFINE(token, key, term_name, text, nonempty_text, directive_text, section_header, text_property,
+                    term_property, tokens_property, unknown_property, bad_line, directive, line, end_of_line,
+                    statement, file)
 
 }  // namespace fuzzynav::dsl::detail::fll_parser

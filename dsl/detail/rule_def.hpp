@@ -101,7 +101,8 @@ const auto or_operand_def = or_word > conjunction;
 const auto disjunction_def = conjunction >> *or_operand;
 const auto consequent_def = proposition;
 const auto consequents_def = proposition >> *(keyword("and") > consequent);
-const auto rule_def = if_keyword > disjunction > then_keyword > consequents > -(keyword("with") > weight) > end_of_rule;
+const auto rule_def = if_keyword > disjunction > then_keyword > consequents >
+                      -(keyword("with") > weight) > end_of_rule;
 
 BOOST_SPIRIT_DEFINE(name, hedge_or_term, hedges_and_term, and_word, or_word, weight, if_keyword, is_keyword, then_keyword,
                     close_parenthesis, end_of_rule, proposition, operand, and_operand, conjunction, or_operand,
