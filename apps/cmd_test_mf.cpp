@@ -13,6 +13,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -842,6 +843,15 @@ int run_test_mf(const TestMfOptions& options) {
     std::cerr << options.expectations << ": error: " << message << "\n";
     return kFailure;
   };
+  // Before reading: a directory opens (and reads as empty) on Linux, and a huge file would be
+  // read whole before the size check below (issue 10 limits).
+  std::error_code fs_error;
+  if (std::filesystem::is_directory(options.expectations, fs_error))
+    return file_error("cannot read the file: it is a directory");
+  if (const auto size = std::filesystem::file_size(options.expectations, fs_error);
+      !fs_error && size > dsl::kMaxFileBytes)
+    return file_error("the file is " + std::to_string(size) + " bytes, more than the limit of " +
+                      std::to_string(dsl::kMaxFileBytes));
   std::ifstream in(options.expectations, std::ios::binary);
   if (!in) return file_error("cannot open the file");
   std::ostringstream buffer;

@@ -72,10 +72,9 @@ fuzzynav_fuzz_target(eval_csv DICT dict/eval_csv.dict MAX_LEN 4096
   SOURCES fuzz_eval_csv.cpp ${PROJECT_SOURCE_DIR}/apps/command.cpp ${PROJECT_SOURCE_DIR}/apps/rulebase_loader.cpp
   LIBS CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::FUZZYLITE
   SEEDS fuzz/seeds/eval_csv/*)
-# HOOK (suite JSON reader, issue 9): sim/suite.* is not in main yet. Once it is, add
-#   fuzzynav_fuzz_target(suite SOURCES fuzz_suite.cpp DICT dict/suite.dict MAX_LEN 16384
-#     LIBS fuzzynav::sim SEEDS scenarios/suites/*.json)
-# with fuzz_suite.cpp calling the suite reader as fuzz_scenario.cpp calls parse_scenario.
+fuzzynav_fuzz_target(suite SOURCES fuzz_suite.cpp DICT dict/suite.dict MAX_LEN 16384
+  LIBS fuzzynav::sim
+  SEEDS scenarios/suites/*.json)
 
 if(FUZZYNAV_FUZZ)
   set(fuzz_executables "")

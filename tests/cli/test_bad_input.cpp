@@ -4,8 +4,8 @@
 // message on stderr naming the file (and its line and column or JSON path where the defect
 // has one), leave no output file behind, and never touch an output that was already there.
 //
-// Subcommands not in main when this battery was written (test-mf, plot, generate, bench,
-// bench-merge) are not covered yet: docs/reliability.md lists them.
+// Covers every subcommand: validate, convert, eval, bench-engine, drive, run, compare, info,
+// test-mf, plot, generate, bench and bench-merge.
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
@@ -37,10 +37,14 @@ constexpr std::uintmax_t kRulebaseLimit = 16u << 20;
 constexpr std::uintmax_t kVehicleLimit = 16u << 20;
 constexpr std::uintmax_t kScenarioLimit = 64u << 20;
 constexpr std::uintmax_t kCsvLimit = 64u << 20;
+constexpr std::uintmax_t kExpectationsLimit = 16u << 20;
+constexpr std::uintmax_t kSuiteLimit = 16u << 20;
 
 const std::string kRulebase = "rulebases/rodic_mester.fll";
 const std::string kVehicle = "scenarios/vehicles/robulab10.json";
 const std::string kScenario = "scenarios/paper_s_bend_low_mu.json";
+const std::string kExpectations = "rulebases/rodic_mester.expect.json";
+const std::string kSuite = "scenarios/suites/smoke.json";
 const std::vector<std::string> kInputs = {"course=0",         "proximityFwd=3", "proximityBck=3",
                                           "proximityRgt=3",   "proximityLft=3", "motion=0.5"};
 
@@ -200,6 +204,40 @@ std::vector<FileCommand> file_commands(const fs::path& work) {
          return std::vector<std::string>{"compare", kScenario, "--rulebase", f, "--out", out.string()};
        },
        {"comparison.json", "report.html"}, false},
+      {"test-mf (rulebase)", ".fll", kRulebase, kRulebaseLimit,
+       [](const std::string& f, const fs::path&) { return std::vector<std::string>{"test-mf", f, kExpectations}; },
+       {}, true},
+      {"test-mf (expectations)", ".json", kExpectations, kExpectationsLimit,
+       [](const std::string& f, const fs::path&) { return std::vector<std::string>{"test-mf", kRulebase, f}; }, {},
+       true},
+      {"plot mf", ".fll", kRulebase, kRulebaseLimit,
+       [](const std::string& f, const fs::path& out) {
+         return std::vector<std::string>{"plot", "mf", f, "-o", (out / "mf.svg").string()};
+       },
+       {"mf.svg"}, false},
+      {"plot surface", ".fll", kRulebase, kRulebaseLimit,
+       [](const std::string& f, const fs::path& out) {
+         return std::vector<std::string>{"plot", "surface", f, "course", "proximityFwd", "speed",
+                                         "-o", (out / "surface.svg").string()};
+       },
+       {"surface.svg"}, false},
+      {"generate --vehicle", ".json", kVehicle, kVehicleLimit,
+       [](const std::string& f, const fs::path& out) {
+         return std::vector<std::string>{"generate", "room", "--seed", "1", "--vehicle", f,
+                                         "-o", (out / "world.json").string(), "--svg", (out / "world.svg").string()};
+       },
+       {"world.json", "world.svg"}, false},
+      {"bench (suite)", ".json", kSuite, kSuiteLimit,
+       [](const std::string& f, const fs::path& out) {
+         return std::vector<std::string>{"bench", f, "--jobs", "1", "--quiet", "--out", out.string()};
+       },
+       {"runs.jsonl", "summary.json", "summary.md", "report.html"}, false},
+      {"bench --rulebase", ".fll", kRulebase, kRulebaseLimit,
+       [](const std::string& f, const fs::path& out) {
+         return std::vector<std::string>{"bench", kSuite, "--rulebase", f, "--jobs", "1", "--quiet", "--out",
+                                         out.string()};
+       },
+       {"runs.jsonl", "summary.json", "summary.md", "report.html"}, false},
   };
 }
 
@@ -498,6 +536,32 @@ TEST_CASE("bad input: wrong flags are usage errors (exit 2) and write nothing", 
       {"compare", kScenario, "--engine", "none", "--out", out},
       {"info", "--bogus"},
       {"info", "extra"},
+      {"test-mf", kRulebase},
+      {"test-mf", kRulebase, kExpectations, "--bogus"},
+      {"plot"},
+      {"plot", "histogram", kRulebase, "-o", out},
+      {"plot", "mf", kRulebase},
+      {"plot", "mf", kRulebase, "-o", out, "--samples", "1"},
+      {"plot", "surface", kRulebase, "course", "speed", "-o", out},
+      {"plot", "surface", kRulebase, "course", "proximityFwd", "speed", "-o", out, "--grid", "1"},
+      {"plot", "surface", kRulebase, "course", "proximityFwd", "speed", "-o", out, "--grid", "100000"},
+      {"generate", "maze", "--seed", "1"},
+      {"generate", "labyrinth", "--seed", "1", "-o", out},
+      {"generate", "maze", "--seed", "-1", "-o", out},
+      {"generate", "maze", "--seed", "many", "-o", out},
+      {"generate", "barn", "--seed", "1", "--fill", "2", "-o", out},
+      {"generate", "maze", "--seed", "1", "--no-such-setting", "3", "-o", out},
+      {"bench", kSuite},
+      {"bench", kSuite, "--jobs", "0", "--out", out},
+      {"bench", kSuite, "--shard", "3/2", "--out", out},
+      {"bench", kSuite, "--shard", "half", "--out", out},
+      {"bench", kSuite, "--controllers", "pid", "--out", out},
+      {"bench", kSuite, "--mu", "0", "--out", out},
+      {"bench", kSuite, "--mu", "-0.45", "--out", out},
+      {"bench", kSuite, "--mu", "0.45,0.45", "--out", out},
+      {"bench", kSuite, "--engine", "matlab", "--out", out},
+      {"bench-merge", "--out", out},
+      {"bench-merge", (work / "a").string()},
   };
   for (const auto& args : cases) {
     std::string shown;
@@ -608,4 +672,41 @@ TEST_CASE("bad input: a run that diverges ends as 'diverged' and writes no NaN o
   const std::regex non_finite("nan|inf", std::regex::icase);
   CHECK_FALSE(std::regex_search(trace, non_finite));
   CHECK_FALSE(std::regex_search(metrics_text, non_finite));
+}
+
+// bench-merge reads directories written by bench: each must hold bench.json (the manifest) and
+// runs.jsonl. Broken or foreign directories are refused, naming the file, and --out is untouched.
+TEST_CASE("bad input: bench-merge refuses missing, foreign and broken bench directories", "[cli][bad-input]") {
+  const fs::path work = fresh_directory("merge");
+  const fs::path out = work / "merged";
+  fs::create_directories(out);
+  write_text(out / "runs.jsonl", "earlier output of a successful merge\n");
+  const auto before = snapshot(out);
+  const fs::path empty = work / "empty_dir";
+  fs::create_directories(empty);
+  const fs::path binary = work / "binary_manifest";
+  fs::create_directories(binary);
+  write_text(binary / "bench.json", std::string("\0\xff\xfe binary", 10));
+  write_text(binary / "runs.jsonl", "");
+  const fs::path truncated = work / "truncated_manifest";
+  fs::create_directories(truncated);
+  write_text(truncated / "bench.json", "{\"suite\": \"scenarios/suites/smoke.json\", \"suite_name\": ");
+  write_text(truncated / "runs.jsonl", "");
+  const std::vector<std::pair<fs::path, std::string>> cases = {
+      {work / "missing", "missing"},
+      {empty, "bench.json"},
+      {binary, "bench.json"},
+      {truncated, "bench.json"},
+  };
+  for (const auto& [dir, file] : cases) {
+    INFO(dir.string());
+    const RunResult r = run_fuzzynav({"bench-merge", dir.string(), dir.string() + "_twin", "--out", out.string()});
+    INFO("stderr: " << r.err);
+    CHECK(r.signal == 0);
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find(dir.string()) != std::string::npos);
+    CHECK(r.err.find(file) != std::string::npos);
+    CHECK(r.err.find("std::") == std::string::npos);
+    CHECK(snapshot(out) == before);
+  }
 }
