@@ -653,7 +653,7 @@ const CommandRegistration registration{Command{
           ->delimiter(',');
       sub.add_option("--rulebase", o->rulebase, "Rulebase file (default: the suite's)");
       sub.add_option("--engine", o->engine, "Fuzzy engine: native (default) or fuzzylite");
-      sub.add_option("--jobs", o->jobs, "Threads (default: all cores)");
+      sub.add_option("--jobs", o->jobs, "Threads, 1 to 4096 (default: all cores)")->check(CLI::Range(1u, 4096u));
       sub.add_option("--shard", o->shard,
                      "Run shard K of N (1 <= K <= N): a stable 1/N of the runs, by a hash of each run");
       sub.add_flag("--resume", o->resume, "Continue DIR/runs.jsonl: skip the runs already in it");

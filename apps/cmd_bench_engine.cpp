@@ -178,7 +178,8 @@ const CommandRegistration registration{Command{
       sub.add_flag("--json", options->json,
                    "Print JSON: native_ns_per_eval, fuzzylite_ns_per_eval, speedup, max_abs_diff, ...");
       sub.add_option("--n", options->n, "Number of random input vectors (default 20000)");
-      sub.add_option("--seed", options->seed, "Seed of the random inputs (default 1)");
+      sub.add_option("--seed", options->seed, "Seed of the random inputs (default 1)")
+          ->check(non_negative_whole_number());
       return [options] { return run_bench(*options); };
     }}};
 

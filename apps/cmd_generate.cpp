@@ -119,7 +119,8 @@ const CommandRegistration registration{Command{
       auto o = std::make_shared<GenerateOptions>();
       sub.add_option("kind", o->kind, "maze, barn or room")->required();
       sub.add_option("--seed", o->seed, "Seed (a whole number >= 0): the same seed gives the same world")
-          ->required();
+          ->required()
+          ->check(non_negative_whole_number());
       sub.add_option("-o,--out", o->out, "Scenario file to write (- for stdout)")->required();
       sub.add_option("--rulebase", o->rulebase,
                      "Rulebase the scenario names (default: none; run it with --rulebase)");

@@ -147,7 +147,8 @@ Runner setup_validate(CLI::App& sub) {
   coverage_only.push_back(sub.add_option("--samples", options->coverage_options.samples,
                                          "Coverage: quasi-random samples (default 1000000)"));
   coverage_only.push_back(sub.add_option("--seed", options->coverage_options.seed,
-                                         "Coverage: seed of the sample sequence (default 1)"));
+                                         "Coverage: seed of the sample sequence (default 1)")
+                                             ->check(non_negative_whole_number()));
   coverage_only.push_back(
       sub.add_option("--budget", options->coverage_options.box_budget,
                      "Coverage: box evaluations the exact part may spend (default 300000)"));

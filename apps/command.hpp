@@ -13,7 +13,8 @@
 
 namespace CLI {
 class App;
-}
+class Validator;
+}  // namespace CLI
 
 namespace fuzzynav::app {
 
@@ -27,6 +28,10 @@ struct Command {
   int order = 100;      // position in the help listing (lower first), then by name
   std::function<Runner(CLI::App&)> setup;
 };
+
+// A CLI11 check for seeds and counts: a whole number >= 0 (CLI11 would otherwise wrap "-1" into
+// an unsigned option silently).
+CLI::Validator non_negative_whole_number();
 
 // All registered commands, sorted by (order, name).
 std::vector<Command> registered_commands();

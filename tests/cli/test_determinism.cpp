@@ -51,8 +51,9 @@ fs::path fresh_directory(const std::string& name) {
   return dir;
 }
 
-// The wall-clock metrics (sim::is_wall_clock_metric): the only fields allowed to differ.
-const std::vector<std::string> kWallClock = {"wall_time_s", "real_time_factor"};
+// The clock metrics (sim::is_wall_clock_metric): the only fields allowed to differ. Listed here
+// rather than taken from sim, so that a metric silently added to that list is noticed here.
+const std::vector<std::string> kWallClock = {"wall_time_s", "real_time_factor", "cpu_time_s"};
 
 nlohmann::json without_wall_clock(nlohmann::json metrics) {
   for (const std::string& key : kWallClock) {
