@@ -2,8 +2,8 @@
 // and metrics.json (the wall-clock fields aside) from separate processes, and a different seed
 // gives a different trace (so the comparison can fail).
 //
-// Across `--jobs` values: `fuzzynav bench` (issue 9) is not in main yet; once it is, the same
-// check applies to DIR/runs.jsonl of `bench --jobs 1` and `--jobs 2` (sorted by run).
+// Across `--jobs` values and shards, `fuzzynav bench` is checked in tests/cli/test_bench.cpp
+// (runs.jsonl of --jobs 1 and --jobs 2, and two merged shards, give the same records).
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
