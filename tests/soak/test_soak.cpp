@@ -2,18 +2,22 @@
 // asserting that none diverges, that the robot never sinks into a wall beyond the documented
 // tolerance and that speeds stay bounded.
 //
-// Worlds: the scenario generators of issue 9 are not in main yet, so the worlds are the shipped
-// scenarios (scenarios/*.json) varied at random: start pose, floor friction mu in [0.2, 1.0]
-// (the zones scaled with it, as --mu does), a tilted floor, sensor and localisation noise, and
-// both controllers, alternately. FUZZYNAV_SOAK_WORLDS (default 200) and FUZZYNAV_SOAK_SEED
-// (default 1) widen the sweep.
+// Worlds: FUZZYNAV_SOAK_WORLDS (default 200) generated worlds, the three generators in turn
+// (maze, barn, room; sim/generate_world.hpp) with a random seed and random sizes, plus
+// FUZZYNAV_SOAK_SHIPPED (default 25) variations of the shipped scenarios (scenarios/*.json: the
+// paper's worlds, with their slope and friction zones). Every world is then varied at random:
+// floor friction mu in [0.2, 1.0] (zones scaled with it, as --mu does), a tilted floor, sensor
+// and localisation noise, a moved start pose, and both controllers, alternately.
+// FUZZYNAV_SOAK_SEED (default 1) changes the draw.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <random>
 #include <sstream>
@@ -22,6 +26,7 @@
 
 #include "dsl/rulebase.hpp"
 #include "fuzzy_engine/evaluator.hpp"
+#include "sim/generate_world.hpp"
 #include "sim/run.hpp"
 #include "sim/scenario.hpp"
 #include "sim/world.hpp"
@@ -118,8 +123,27 @@ TEST_CASE("randomised worlds never diverge, never sink into walls, keep speeds b
   const auto seed = static_cast<std::uint64_t>(environment_number("FUZZYNAV_SOAK_SEED", 1));
   REQUIRE(worlds >= 1);
 
-  std::vector<Base> bases;
+  const long shipped_worlds = environment_number("FUZZYNAV_SOAK_SHIPPED", 25);
+  REQUIRE(shipped_worlds >= 0);
+
   std::map<std::string, Navigator> navigators;  // by rulebase path
+  auto navigator_for = [&](const std::string& rulebase_path) -> const Navigator& {
+    if (!navigators.count(rulebase_path)) {
+      dsl::LoadResult rulebase = dsl::load_rulebase(rulebase_path);
+      INFO(rulebase_path << ": " << dsl::format(rulebase.diagnostics));
+      REQUIRE(rulebase.model);
+      Navigator n;
+      n.model = *rulebase.model;
+      n.evaluator = fuzzy::make_evaluator("native", n.model);
+      const sim::NavigatorBindingResult bound = sim::bind_navigator(n.model);
+      REQUIRE(bound.binding);
+      n.binding = *bound.binding;
+      navigators.emplace(rulebase_path, std::move(n));
+    }
+    return navigators.at(rulebase_path);
+  };
+
+  std::vector<Base> shipped;
   for (const fs::path& file : shipped_scenarios()) {
     const sim::ScenarioLoad load = sim::load_scenario(file);
     INFO(file.string() << ": " << dsl::format(load.diagnostics));
@@ -131,40 +155,78 @@ TEST_CASE("randomised worlds never diverge, never sink into walls, keep speeds b
       base.vehicle = *params.params;
     }
     base.vehicle.time_step = base.scenario.timing.physics_step;
-    if (!navigators.count(base.scenario.rulebase)) {
-      dsl::LoadResult rulebase = dsl::load_rulebase(base.scenario.rulebase);
-      REQUIRE(rulebase.model);
-      Navigator n;
-      n.model = *rulebase.model;
-      n.evaluator = fuzzy::make_evaluator("native", n.model);
-      const sim::NavigatorBindingResult bound = sim::bind_navigator(n.model);
-      REQUIRE(bound.binding);
-      n.binding = *bound.binding;
-      navigators.emplace(base.scenario.rulebase, std::move(n));
-    }
-    bases.push_back(std::move(base));
+    shipped.push_back(std::move(base));
   }
-  REQUIRE(bases.size() >= 5);
+  REQUIRE(shipped.size() >= 5);
+
+  // Generated worlds run the shipped robot and navigator (a generated scenario names neither).
+  const std::string shipped_rulebase = (fs::path(FUZZYNAV_SOURCE_DIR) / "rulebases" / "rodic_mester.fll").string();
+  const vehicle::ParamsLoad robot =
+      vehicle::load_params_file(fs::path(FUZZYNAV_SOURCE_DIR) / "scenarios" / "vehicles" / "robulab10.json");
+  REQUIRE(robot.ok());
 
   std::mt19937_64 random(seed);
   std::map<std::string, int> end_reasons;
-  double deepest = 0.0, fastest = 0.0, fastest_turn = 0.0, fastest_wheel = 0.0;
+  double deepest = 0.0, fastest = 0.0, fastest_turn = 0.0, fastest_wheel = 0.0, largest_energy = 0.0;
   long collisions = 0, undefined_navigation = 0;
-  for (long w = 0; w < worlds; ++w) {
-    const Base& base = bases[static_cast<std::size_t>(w) % bases.size()];
+  std::map<std::string, int> worlds_by_kind;
+  const long total = worlds + shipped_worlds;
+  for (long w = 0; w < total; ++w) {
+    Base generated_base;
+    const Base* base = nullptr;
+    if (w < worlds) {
+      // The generators in turn, each with a random seed and random sizes inside its limits.
+      std::uniform_real_distribution<double> unit(0.0, 1.0);
+      sim::GeneratorRequest request;
+      request.kind = std::array{sim::GeneratorKind::Maze, sim::GeneratorKind::Barn, sim::GeneratorKind::Room}
+          [static_cast<std::size_t>(w) % 3];
+      request.seed = random() % 1000000;
+      request.footprint = sim::footprint_of(*robot.params);
+      const auto cells = [&](int low, int high) { return double(low + static_cast<int>(random() % (high - low + 1))); };
+      switch (request.kind) {
+        case sim::GeneratorKind::Maze:
+          request.settings = {{"rows", cells(2, 5)}, {"cols", cells(2, 5)}, {"braid", unit(random)}};
+          break;
+        case sim::GeneratorKind::Barn:
+          request.settings = {{"rows", cells(12, 24)}, {"cols", cells(12, 24)}, {"fill", 0.30 + 0.15 * unit(random)}};
+          break;
+        case sim::GeneratorKind::Room:
+          request.settings = {{"count", cells(2, 12)}};
+          break;
+      }
+      sim::GeneratedWorld generated;
+      try {
+        generated = sim::generate_world(request);
+      } catch (const sim::GeneratorError& e) {
+        FAIL("generator " << sim::name_of(request.kind) << " seed " << request.seed << ": " << e.what());
+      }
+      generated_base.name = std::string(sim::name_of(request.kind)) + " seed " + std::to_string(request.seed);
+      generated_base.scenario = std::move(generated.scenario);
+      generated_base.scenario.rulebase = shipped_rulebase;
+      generated_base.vehicle = *robot.params;
+      generated_base.vehicle.time_step = generated_base.scenario.timing.physics_step;
+      base = &generated_base;
+      ++worlds_by_kind[std::string(sim::name_of(request.kind))];
+    } else {
+      base = &shipped[static_cast<std::size_t>(w - worlds) % shipped.size()];
+      ++worlds_by_kind["shipped"];
+    }
     std::string description;
-    const sim::Scenario scenario = vary(base.scenario, base.vehicle, random, static_cast<int>(w), description);
+    const sim::Scenario scenario = vary(base->scenario, base->vehicle, random, static_cast<int>(w), description);
+    if (const char* dump = std::getenv("FUZZYNAV_SOAK_DUMP"); dump && std::to_string(w) == dump) {
+      std::ofstream(fs::temp_directory_path() / "soak_world.json") << sim::to_json_text(scenario);
+    }
     const sim::World world(scenario);
-    const Navigator& navigator = navigators.at(scenario.rulebase);
+    const Navigator& navigator = navigator_for(scenario.rulebase);
     sim::RunSetup setup;
     setup.scenario = &scenario;
     setup.world = &world;
-    setup.vehicle = &base.vehicle;
+    setup.vehicle = &base->vehicle;
     setup.navigator = navigator.evaluator.get();
     setup.binding = navigator.binding;
     const sim::RunResult result = sim::run(setup);
     const sim::Metrics& m = result.metrics;
-    INFO("world " << w << ": " << base.name << ", " << description << " -> " << sim::name_of(m.end_reason)
+    INFO("world " << w << ": " << base->name << ", " << description << " -> " << sim::name_of(m.end_reason)
                   << " at " << m.sim_time_s << " s");
 
     // No divergence: the loop's own check of every state (end_reason "diverged").
@@ -178,21 +240,35 @@ TEST_CASE("randomised worlds never diverge, never sink into walls, keep speeds b
     // (|u| + |r| R) dt: |u| <= 3.5 m/s and |r| <= 2.5 rad/s (the bounds checked below) and the
     // footprint's bounding radius R < 0.36 m give under 4.5 m/s.
     const double dt = scenario.timing.physics_step;
-    const double penetration_bound = 0.5 * base.vehicle.penetration_tolerance + 4.5 * dt;
+    const double penetration_bound = 0.5 * base->vehicle.penetration_tolerance + 4.5 * dt;
     CHECK(m.max_penetration_m <= penetration_bound);
 
     // Bounded speeds. The navigator asks for at most 3 m/s (the `speed` output's range) and
     // +-2 rad/s (`yawrate`); the bounds allow the controllers' overshoot and a downhill slope:
-    // 3.5 m/s, 2.5 rad/s. A wheel at 3.5 m/s turns at 70 rad/s (r_t = 0.05 m); spinning on a
+    // 3.5 m/s forward. A wheel at 3.5 m/s turns at 70 rad/s (r_t = 0.05 m); spinning on a
     // slippery floor may turn it faster, up to the servo's command: 150 rad/s bounds that.
+    // The yaw rate is bounded through the kinetic energy, not by the navigator's 2 rad/s: an
+    // impact may turn sliding into spinning (seen: a robot sliding sideways at 1.16 m/s on a
+    // tilted floor at mu 0.22 hits a wall at a corner of its footprint and leaves at 3.35 rad/s,
+    // its kinetic energy falling from 16.9 J to 12.1 J), but it never adds energy (restitution
+    // <= 1, friction dissipates). So every row's kinetic energy stays below that of the fastest
+    // free motion, 3.5 m/s and 2.5 rad/s, plus what a 0.15 rad slope can add over the world:
+    // m g sin(0.15) times 15 m (the longest straight fall in these worlds is shorter).
+    const vehicle::Params& v = base->vehicle;
+    const double energy_bound = 0.5 * v.mass * 3.5 * 3.5 + 0.5 * v.yaw_inertia * 2.5 * 2.5 +
+                                v.mass * v.gravity * std::sin(0.15) * 15.0;
     CHECK(m.max_speed_mps <= 3.5);
     for (const sim::TraceRow& row : result.trace) {
       CHECK(std::isfinite(row.x));
       CHECK(std::isfinite(row.y));
       CHECK(std::abs(row.speed) <= 3.5);
-      CHECK(std::abs(row.yaw_rate) <= 2.5);
+      const double kinetic_energy =
+          0.5 * v.mass * (row.speed * row.speed + row.lateral_speed * row.lateral_speed) +
+          0.5 * v.yaw_inertia * row.yaw_rate * row.yaw_rate;
+      CHECK(kinetic_energy <= energy_bound);
       CHECK(std::abs(row.omega_right) <= 150.0);
       CHECK(std::abs(row.omega_left) <= 150.0);
+      largest_energy = std::max(largest_energy, kinetic_energy);
       fastest_turn = std::max(fastest_turn, std::abs(row.yaw_rate));
       fastest_wheel = std::max({fastest_wheel, std::abs(row.omega_right), std::abs(row.omega_left)});
     }
@@ -203,10 +279,12 @@ TEST_CASE("randomised worlds never diverge, never sink into walls, keep speeds b
     undefined_navigation += m.navigator_undefined;
   }
   std::ostringstream summary;
-  summary << worlds << " worlds (seed " << seed << "):";
+  summary << total << " worlds (seed " << seed << "):";
+  for (const auto& [kind, n] : worlds_by_kind) summary << " " << kind << " " << n;
+  summary << ";";
   for (const auto& [reason, n] : end_reasons) summary << " " << reason << " " << n;
   summary << "; deepest penetration " << deepest * 1e3 << " mm, fastest " << fastest << " m/s, "
-          << fastest_turn << " rad/s, wheels " << fastest_wheel << " rad/s; " << collisions << " collisions, "
+          << fastest_turn << " rad/s, wheels " << fastest_wheel << " rad/s, kinetic energy " << largest_energy << " J; " << collisions << " collisions, "
           << undefined_navigation << " navigation periods with an undefined output";
   WARN(summary.str());  // shown in the test log: the figures of docs/reliability.md
 }
