@@ -18,6 +18,7 @@
 #include <sstream>
 #include <thread>
 
+#include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "report/html_report.hpp"
 #include "report/map.hpp"
@@ -53,8 +54,14 @@ std::optional<sim::ControllerKind> controller_kind(const std::string& name) {
 
 }  // namespace
 
+void apply_integrator(sim::SuiteWorlds& worlds, const BenchInputs& inputs) {
+  if (!inputs.integrator) return;
+  for (sim::SuiteWorld& world : worlds.worlds) world.scenario.timing.integrator = *inputs.integrator;
+}
+
 std::unique_ptr<BenchInputs> load_bench_inputs(const std::string& suite_path, const std::string& rulebase,
-                                               const std::string& engine, std::ostream& err) {
+                                               const std::string& engine, std::ostream& err,
+                                               const std::string& integrator) {
   auto inputs = std::make_unique<BenchInputs>();
   sim::SuiteLoad load = sim::load_suite(suite_path);
   err << dsl::format(load.diagnostics);
@@ -106,6 +113,8 @@ std::unique_ptr<BenchInputs> load_bench_inputs(const std::string& suite_path, co
   rulebase_text << rulebase_file.rdbuf();
   c.fingerprint_inputs = "rulebase\n" + rulebase_text.str() + "\nvehicle\n" +
                          vehicle::params_to_json(inputs->vehicle, "vehicle") + "\nengine " + backend;
+  for (const auto& [name, kind] : sim::integrator_names())
+    if (name == integrator) inputs->integrator = kind;
   return inputs;
 }
 
@@ -354,6 +363,7 @@ void write_bench_outputs(const std::filesystem::path& directory, std::vector<sim
   sim::SuiteWorlds worlds;
   if (inputs && !wanted.empty())
     worlds = sim::expand_suite(inputs->suite, inputs->footprint, threads, &wanted);
+  if (inputs) apply_integrator(worlds, *inputs);
   for (const sim::WorldRanking& w : worst) {
     const auto world = std::find_if(worlds.worlds.begin(), worlds.worlds.end(),
                                     [&](const sim::SuiteWorld& sw) { return sw.id == w.world; });
@@ -410,6 +420,7 @@ struct BenchOptions {
   std::vector<double> mu;
   std::string rulebase;
   std::string engine;
+  std::string integrator;
   unsigned jobs = 0;
   std::string shard;
   bool resume = false;
@@ -493,9 +504,7 @@ int run_bench(const BenchOptions& o) {
   for (const std::string& c : o.controllers)
     if (!controller_kind(c))
       throw UsageError{"--controllers takes kinematic and/or dynamic, got '" + c + "'"};
-  for (double m : o.mu)
-    if (!(std::isfinite(m) && m > 0.0 && m <= 2.0))
-      throw UsageError{"--mu values must be friction coefficients in (0, 2], got " + sim::mu_text(m)};
+  for (double m : o.mu) check_mu(m);
   auto repeated = [](const auto& list) {
     for (std::size_t i = 0; i < list.size(); ++i)
       if (std::find(list.begin(), list.begin() + static_cast<long>(i), list[i]) !=
@@ -506,12 +515,12 @@ int run_bench(const BenchOptions& o) {
   if (const auto i = repeated(o.controllers))
     throw UsageError{"--controllers lists '" + o.controllers[*i] + "' twice"};
   if (const auto i = repeated(o.mu)) throw UsageError{"--mu lists " + sim::mu_text(o.mu[*i]) + " twice"};
-  if (!o.engine.empty() && o.engine != "native" && o.engine != "fuzzylite")
-    throw UsageError{"--engine must be native or fuzzylite, got '" + o.engine + "'"};
+  if (!o.engine.empty()) check_engine(o.engine);
+  if (!o.integrator.empty()) check_integrator(o.integrator);
   const auto [shard, shard_count] = o.shard.empty() ? std::pair{1u, 1u} : parse_shard(o.shard);
   const unsigned jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
 
-  const std::unique_ptr<BenchInputs> inputs = load_bench_inputs(o.suite, o.rulebase, o.engine, std::cerr);
+  const std::unique_ptr<BenchInputs> inputs = load_bench_inputs(o.suite, o.rulebase, o.engine, std::cerr, o.integrator);
   if (!inputs) return kFailure;
   std::vector<std::string> controllers = o.controllers.empty() ? inputs->suite.controllers : o.controllers;
   std::vector<double> mu = o.mu.empty() ? inputs->suite.mu : o.mu;
@@ -557,6 +566,7 @@ int run_bench(const BenchOptions& o) {
           wanted.push_back(id);
   const auto expand_start = std::chrono::steady_clock::now();
   sim::SuiteWorlds worlds = sim::expand_suite(inputs->suite, inputs->footprint, jobs, &wanted);
+  apply_integrator(worlds, *inputs);
   const double expand_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - expand_start).count();
   std::cerr << dsl::format(worlds.diagnostics);
@@ -649,17 +659,20 @@ const CommandRegistration registration{Command{
           ->required();
       sub.add_option("--controllers", o->controllers, "Controllers, comma-separated (default: the suite's)")
           ->delimiter(',');
-      sub.add_option("--mu", o->mu, "Floor friction values, comma-separated (default: the suite's)")
+      sub.add_option("--mu", o->mu,
+                     "Floor friction values in " + mu_range_text() + ", comma-separated (default: the suite's)")
           ->delimiter(',');
       sub.add_option("--rulebase", o->rulebase, "Rulebase file (default: the suite's)");
       sub.add_option("--engine", o->engine, "Fuzzy engine: native (default) or fuzzylite");
-      sub.add_option("--jobs", o->jobs, "Threads (default: all cores)");
+      sub.add_option("--integrator", o->integrator, integrator_help() + " (default: each world's)");
+      sub.add_option("--jobs", o->jobs, "Threads 1 to 1024 (default: all cores)")->check(whole_number())->check(CLI::Range(1u, 1024u));
       sub.add_option("--shard", o->shard,
                      "Run shard K of N (1 <= K <= N): a stable 1/N of the runs, by a hash of each run");
       sub.add_flag("--resume", o->resume, "Continue DIR/runs.jsonl: skip the runs already in it");
-      sub.add_option("--out", o->out, "Output directory: runs.jsonl, summary.json, summary.md, report.html")
+      add_output_option(sub, o->out, "Output directory: runs.jsonl, summary.json, summary.md, report.html")
           ->required();
-      sub.add_option("--worst", o->worst, "Worst worlds shown with their traces in report.html (default 6)");
+      sub.add_option("--worst", o->worst, "Worst worlds shown with their traces in report.html (default 6)")
+          ->check(whole_number());
       sub.add_flag("--quiet", o->quiet, "No progress on stderr");
       return [o] { return run_bench(*o); };
     }}};

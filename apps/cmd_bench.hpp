@@ -28,12 +28,19 @@ struct BenchInputs {
   std::unique_ptr<fuzzy::Evaluator> navigator;
   sim::BatchContext context;
   sim::Footprint footprint;
+  // --integrator: every world's scenario gets it (absent: each world keeps its own).
+  std::optional<sim::IntegratorChoice> integrator;
 };
+
+// The worlds as the bench runs them: with inputs.integrator applied.
+void apply_integrator(sim::SuiteWorlds& worlds, const BenchInputs& inputs);
 
 // Loads the suite, the rulebase (`rulebase` if given, else the suite's) and the vehicle (the
 // suite's, else Table A1) and binds the navigator. nullptr after printing the reason to `err`.
+// `integrator`: empty, or a name of sim::integrator_names().
 std::unique_ptr<BenchInputs> load_bench_inputs(const std::string& suite_path, const std::string& rulebase,
-                                               const std::string& engine, std::ostream& err);
+                                               const std::string& engine, std::ostream& err,
+                                               const std::string& integrator = {});
 
 // DIR/bench.json: what a bench output directory was made from, so that --resume and bench-merge
 // can check that runs belong together and bench-merge can draw the report's traces.

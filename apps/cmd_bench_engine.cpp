@@ -28,6 +28,7 @@
 
 #include <time.h>
 
+#include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "apps/rulebase_loader.hpp"
 #include "fuzzy_engine/engine.hpp"
@@ -174,11 +175,12 @@ const CommandRegistration registration{Command{
     "bench-engine", "Time the native engine against fuzzylite on the same random inputs (speedup, max diff)",
     80, [](CLI::App& sub) -> Runner {
       auto options = std::make_shared<BenchOptions>();
-      sub.add_option("rulebase", options->rulebase, "Rulebase file (.fll)")->required();
+      sub.add_option("rulebase", options->rulebase, "Rulebase file (.fll, .json, .fis)")->required();
       sub.add_flag("--json", options->json,
                    "Print JSON: native_ns_per_eval, fuzzylite_ns_per_eval, speedup, max_abs_diff, ...");
       sub.add_option("--n", options->n, "Number of random input vectors (default 20000)");
-      sub.add_option("--seed", options->seed, "Seed of the random inputs (default 1)");
+      sub.add_option("--seed", options->seed, "Seed of the random inputs, a whole number >= 0 (default 1)")
+          ->check(whole_number());
       return [options] { return run_bench(*options); };
     }}};
 

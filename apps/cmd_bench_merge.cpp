@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "apps/cmd_bench.hpp"
+#include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "sim/output.hpp"
 #include "sim/run_output.hpp"
@@ -160,12 +161,12 @@ const CommandRegistration registration{Command{
       auto o = std::make_shared<MergeOptions>();
       sub.add_option("dirs", o->inputs, "Output directories of fuzzynav bench (e.g. one per --shard)")
           ->required();
-      sub.add_option("--out", o->out,
-                     "The merged directory: runs.jsonl, summary.json, summary.md, report.html")
+      add_output_option(sub, o->out, "The merged directory: runs.jsonl, summary.json, summary.md, report.html")
           ->required();
-      sub.add_option("--worst", o->worst, "Worst worlds shown with their traces in report.html (default 6)");
-      sub.add_option("--jobs", o->jobs,
-                     "Threads for re-running the worst worlds' traces (default: all cores)");
+      sub.add_option("--worst", o->worst, "Worst worlds shown with their traces in report.html (default 6)")
+          ->check(whole_number());
+      sub.add_option("--jobs", o->jobs, "Threads for re-running the worst worlds' traces 1 to 1024 (default: all cores)")
+          ->check(whole_number())->check(CLI::Range(1u, 1024u));
       return [o] { return run_merge(*o); };
     }}};
 

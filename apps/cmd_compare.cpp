@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "apps/cmd_run.hpp"
+#include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "report/html_report.hpp"
 #include "report/map.hpp"
@@ -269,13 +270,13 @@ const CommandRegistration registration{Command{
       auto o = std::make_shared<CompareOptions>();
       sub.add_option("scenario", o->scenario, "Scenario file (JSON, docs/scenario-format.md)")->required();
       sub.add_option("--mu", o->overrides.mu,
-                     "Floor friction: the floor gets M and every zone's mu is scaled by M / the floor's mu");
+                     "Floor friction in " + mu_range_text() +
+                         ": the floor gets M and every zone's mu is scaled by M / the floor's mu");
       sub.add_option("--rulebase", o->overrides.rulebase, "Rulebase file (default: the scenario's)");
       sub.add_option("--engine", o->overrides.engine,
                      "Fuzzy engine: native or fuzzylite (default: the scenario's)");
-      sub.add_option("--integrator", o->overrides.integrator,
-                     "Physics integrator: vehicle, rk4 or semi-implicit-euler (default: the scenario's)");
-      sub.add_option("--out", o->out, "Output directory: comparison.json, report.html, kinematic/, dynamic/")
+      sub.add_option("--integrator", o->overrides.integrator, integrator_help() + " (default: the scenario's)");
+      add_output_option(sub, o->out, "Output directory: comparison.json, report.html, kinematic/, dynamic/")
           ->required();
       sub.add_flag("--json", o->json, "Print comparison.json to stdout instead of the table");
       return [o] { return run_compare(*o); };

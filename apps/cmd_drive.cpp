@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "control/controller.hpp"
 #include "dsl/diagnostic.hpp"
@@ -61,8 +62,9 @@ std::pair<double, double> parse_pair(const std::string& text, const std::string&
   return {number(text.substr(0, comma)), number(text.substr(comma + 1))};
 }
 
+// A flag value that parses but is out of range: a usage error (exit 2), as in every command.
 void require(bool condition, const std::string& message) {
-  if (!condition) throw std::invalid_argument(message);
+  if (!condition) throw UsageError{message};
 }
 
 std::string number_text(double value) {
@@ -214,17 +216,20 @@ int run_drive(const DriveOptions& o) {
   double slope_x_deg = 0.0, slope_y_deg = 0.0;
   if (!o.slope.empty()) std::tie(slope_x_deg, slope_y_deg) = parse_pair(o.slope, "--slope");
 
+  // Every flag is checked before any file is read: a usage error must not depend on the files.
+  if (o.mu) check_mu(*o.mu);
+  if (!o.integrator.empty()) check_integrator(o.integrator);
+
   const vehicle::ParamsLoad load = vehicle::load_params_file(o.vehicle);
   if (!load.ok()) {
     std::cerr << dsl::format(load.diagnostics);
     return kFailure;
   }
   const vehicle::Params& params = *load.params;
-  vehicle::Integrator integrator = params.integrator;
-  if (!o.integrator.empty() && !vehicle::parse_integrator(o.integrator, integrator))
-    throw UsageError{"--integrator must be rk4 or semi-implicit-euler, got '" + o.integrator + "'"};
+  vehicle::Integrator integrator = params.integrator;  // "vehicle": the file's own
+  if (!o.integrator.empty() && o.integrator != "vehicle") vehicle::parse_integrator(o.integrator, integrator);
 
-  // Values that parse but make no physical sense: exit 1 with the reason.
+  // Values that parse but make no physical sense: usage errors naming the flag.
   const double dt = o.dt.value_or(params.time_step);
   require(std::isfinite(dt) && dt > 0.0 && dt <= 0.1, "--dt must be in (0, 0.1] s, got " + number_text(dt));
   // The trace is held in memory (a row per 10 ms): an hour is 360,000 rows.
@@ -232,8 +237,7 @@ int run_drive(const DriveOptions& o) {
           "--time must be in [0, 3600] s, got " + number_text(o.time));
   vehicle::Ground ground = vehicle::nominal_ground(params);
   if (o.mu) {
-    require(std::isfinite(*o.mu) && *o.mu > 0.0 && *o.mu <= 3.0,
-            "--mu must be in (0, 3], got " + number_text(*o.mu));
+    check_mu(*o.mu);
     ground.mu = *o.mu;
   }
   require(std::isfinite(slope_x_deg) && std::isfinite(slope_y_deg) && std::abs(slope_x_deg) < 60.0 &&
@@ -304,12 +308,12 @@ const CommandRegistration registration{Command{
       sub.add_option("--controller", o->controller, "Closed loop: kinematic or dynamic");
       sub.add_option("--ref", o->reference, "Closed loop: constant reference SPEED,YAWRATE (m/s, rad/s)");
       sub.add_option("--time", o->time, "Simulated time in s (default 10)");
-      sub.add_option("--mu", o->mu, "Floor friction coefficient (default: the vehicle's nominal 0.75)");
+      sub.add_option("--mu", o->mu,
+                     "Floor friction coefficient in " + mu_range_text() + " (default: the vehicle's nominal 0.75)");
       sub.add_option("--slope", o->slope, "Floor inclination GX_DEG,GY_DEG along world X and Y (degrees)");
       sub.add_option("--dt", o->dt, "Physics step in s (default: the vehicle file's, 1 ms)");
-      sub.add_option("--integrator", o->integrator,
-                     "rk4 or semi-implicit-euler (default: the vehicle file's)");
-      sub.add_option("--out", o->out, "Output directory; writes DIR/trace.csv")->required();
+      sub.add_option("--integrator", o->integrator, integrator_help() + " (default: vehicle)");
+      add_output_option(sub, o->out, "Output directory; writes DIR/trace.csv")->required();
       sub.add_flag("--true-mu", o->true_mu,
                    "Closed loop: give the controller the floor's true mu instead of its estimate (ablation)");
       sub.add_option("--plot", o->plot,

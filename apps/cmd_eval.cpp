@@ -1,7 +1,7 @@
 // fuzzynav eval: evaluate a rulebase at given inputs (or at every row of a CSV file), print its
 // outputs, and with --trace show how it got there (a text rule viewer).
 //
-//   fuzzynav eval RULEBASE name=value ... [--trace] [--json] [--backend native|fuzzylite]
+//   fuzzynav eval RULEBASE name=value ... [--trace] [--json] [--engine native|fuzzylite]
 //   fuzzynav eval RULEBASE --csv IN.csv [name=value ...]
 //
 // Every input needs a value: a missing one is an error that lists the missing names (no
@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -26,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "apps/rulebase_loader.hpp"
 #include "dsl/diagnostic.hpp"
@@ -104,6 +106,22 @@ std::string unknown_input_message(const fuzzy::EngineModel& model, const std::st
   std::string known;
   for (const auto& in : model.inputs) known += (known.empty() ? "" : ", ") + in.name;
   return message + " (inputs: " + known + ")";
+}
+
+// What name=value arguments get wrong by themselves, before the rulebase is read: usage errors
+// (exit 2). A name the rulebase does not have is invalid input (exit 1), in parse_assignments.
+void check_assignment_syntax(const std::vector<std::string>& assignments) {
+  std::vector<std::string> names;
+  for (const std::string& assignment : assignments) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos) throw UsageError{"expected name=value, got '" + assignment + "'"};
+    const std::string name = trim(std::string_view(assignment).substr(0, eq));
+    const std::string text = trim(std::string_view(assignment).substr(eq + 1));
+    if (!parse_number(text)) throw UsageError{"input '" + name + "': '" + text + "' is not a number"};
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      throw UsageError{"input '" + name + "' is given twice"};
+    names.push_back(name);
+  }
 }
 
 // name=value arguments, as values by input index (unset: std::nullopt).
@@ -397,11 +415,9 @@ int run_csv(const LoadedRulebase& rulebase, const EvalOptions& options) {
 int run_eval(const EvalOptions& options) {
   if (!options.csv.empty() && (options.trace || options.json))
     throw UsageError{"--csv writes CSV; it cannot be combined with --trace or --json"};
-  bool known_backend = false;
-  for (auto name : fuzzy::evaluator_backends()) known_backend = known_backend || name == options.backend;
-  if (!known_backend)
-    throw UsageError{"--backend must be native or fuzzylite, not '" + options.backend + "'"};
-  if (options.trace && options.backend != "native") throw UsageError{"--trace needs --backend native"};
+  check_engine(options.backend);
+  if (options.trace && options.backend != "native") throw UsageError{"--trace needs --engine native"};
+  check_assignment_syntax(options.assignments);
 
   const auto rulebase = load_rulebase_or_report(options.rulebase, std::cerr);
   if (!rulebase) return kFailure;
@@ -441,7 +457,7 @@ const CommandRegistration registration{Command{
     "eval", "Evaluate a rulebase at given inputs (name=value ... or --csv FILE); --trace shows the rules", 20,
     [](CLI::App& sub) -> Runner {
       auto options = std::make_shared<EvalOptions>();
-      sub.add_option("rulebase", options->rulebase, "Rulebase file (.fll)")->required();
+      sub.add_option("rulebase", options->rulebase, "Rulebase file (.fll, .json, .fis)")->required();
       sub.add_option("inputs", options->assignments, "Input values as name=value (every input needs one)");
       sub.add_flag(
           "--trace", options->trace,
@@ -451,7 +467,8 @@ const CommandRegistration registration{Command{
       sub.add_option("--csv", options->csv,
                      "Evaluate every row of this CSV file (optional header row naming the inputs); "
                      "writes CSV to stdout");
-      sub.add_option("--backend", options->backend, "Engine: native (default) or fuzzylite");
+      // --backend: the name before the other commands' --engine, kept as an alias.
+      sub.add_option("--engine,--backend", options->backend, "Fuzzy engine: native (default) or fuzzylite");
       return [options] { return run_eval(*options); };
     }}};
 

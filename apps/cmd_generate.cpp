@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "dsl/diagnostic.hpp"
 #include "report/html_report.hpp"
@@ -119,8 +120,9 @@ const CommandRegistration registration{Command{
       auto o = std::make_shared<GenerateOptions>();
       sub.add_option("kind", o->kind, "maze, barn or room")->required();
       sub.add_option("--seed", o->seed, "Seed (a whole number >= 0): the same seed gives the same world")
+          ->check(whole_number())
           ->required();
-      sub.add_option("-o,--out", o->out, "Scenario file to write (- for stdout)")->required();
+      add_output_option(sub, o->out, "Scenario file to write (- for stdout)")->required();
       sub.add_option("--rulebase", o->rulebase,
                      "Rulebase the scenario names (default: none; run it with --rulebase)");
       sub.add_option(

@@ -13,6 +13,7 @@
 // description, e.g. "reference forward speed (m/s)".
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <iostream>
@@ -22,6 +23,7 @@
 #include <string_view>
 #include <vector>
 
+#include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "apps/rulebase_loader.hpp"
 #include "dsl/diagnostic.hpp"
@@ -185,7 +187,6 @@ int plot_surface(const fuzzy::EngineModel& model, const PlotOptions& options) {
   if (!in1) unknown("input", options.variables[0], input_list);
   const auto in2 = index_of(model.inputs, options.variables[1]);
   if (!in2) unknown("input", options.variables[1], input_list);
-  if (*in1 == *in2) throw PlotError{"IN1 and IN2 are the same input '" + options.variables[0] + "'"};
   const auto out = index_of(model.outputs, options.variables[2]);
   if (!out) unknown("output", options.variables[2], variable_names(model, false, true));
 
@@ -199,17 +200,10 @@ int plot_surface(const fuzzy::EngineModel& model, const PlotOptions& options) {
   std::vector<bool> fixed(model.inputs.size(), false);
   for (const std::string& assignment : options.fixed) {
     const auto eq = assignment.find('=');
-    if (eq == std::string::npos) throw UsageError{"--fix expects name=value, got '" + assignment + "'"};
-    const std::string name = assignment.substr(0, eq);
+    const std::string name = assignment.substr(0, eq);  // checked by check_surface_arguments
     const auto index = index_of(model.inputs, name);
     if (!index) unknown("input", name, input_list);
-    if (*index == *in1 || *index == *in2)
-      throw PlotError{"--fix " + name + ": '" + name + "' is an axis of the surface"};
-    if (fixed[*index]) throw PlotError{"--fix " + name + " is given twice"};
-    const auto value = parse_number(assignment.substr(eq + 1));
-    if (!value || !std::isfinite(*value))
-      throw PlotError{"--fix " + name + ": '" + assignment.substr(eq + 1) + "' is not a number"};
-    inputs[*index] = *value;
+    inputs[*index] = *parse_number(assignment.substr(eq + 1));
     fixed[*index] = true;
   }
   std::string held;
@@ -263,7 +257,30 @@ int plot_surface(const fuzzy::EngineModel& model, const PlotOptions& options) {
   return kSuccess;
 }
 
+// What the command line of `plot surface` gets wrong by itself, before the rulebase is read:
+// usage errors (exit 2). Names the rulebase does not have are invalid input (exit 1) later.
+void check_surface_arguments(const PlotOptions& options) {
+  if (options.variables.size() != 3) throw UsageError{"plot surface needs IN1 IN2 OUT"};
+  if (options.variables[0] == options.variables[1])
+    throw UsageError{"IN1 and IN2 are the same input '" + options.variables[0] + "'"};
+  std::vector<std::string> names;
+  for (const std::string& assignment : options.fixed) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos) throw UsageError{"--fix expects name=value, got '" + assignment + "'"};
+    const std::string name = assignment.substr(0, eq);
+    if (name == options.variables[0] || name == options.variables[1])
+      throw UsageError{"--fix " + name + ": '" + name + "' is an axis of the surface"};
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      throw UsageError{"--fix " + name + " is given twice"};
+    names.push_back(name);
+    const auto value = parse_number(assignment.substr(eq + 1));
+    if (!value || !std::isfinite(*value))
+      throw UsageError{"--fix " + name + ": '" + assignment.substr(eq + 1) + "' is not a number"};
+  }
+}
+
 int run_plot(const PlotOptions& options, bool surface) {
+  if (surface) check_surface_arguments(options);
   if (surface ? options.grid < 2 || options.grid > 500 : options.samples < 2 || options.samples > 100'000)
     throw UsageError{surface ? "--grid must be from 2 to 500" : "--samples must be from 2 to 100000"};
   if (options.columns < 1) throw UsageError{"--columns must be at least 1"};
@@ -287,9 +304,10 @@ const CommandRegistration registration{Command{
           "mf", "Every term of each variable (all variables if none is named), like Fig. 6");
       mf->add_option("RULEBASE", mf_options->rulebase, "Rulebase file (.fll, .json, .fis)")->required();
       mf->add_option("VAR", mf_options->variables, "Variables to plot (inputs or outputs; default: all)");
-      mf->add_option("-o,--output", mf_options->output, "SVG file to write")->required();
-      mf->add_option("--samples", mf_options->samples, "Points per term (default 401)");
-      mf->add_option("--columns", mf_options->columns, "Panels per row (default 2)");
+      add_output_option(*mf, mf_options->output, "SVG file to write")->required();
+      mf->add_option("--samples", mf_options->samples, "Points per term, 2 to 100000 (default 401)")
+          ->check(whole_number());
+      mf->add_option("--columns", mf_options->columns, "Panels per row (default 2)")->check(whole_number());
       CLI::App* surface = sub.add_subcommand(
           "surface",
           "The control surface OUT(IN1, IN2) as a colour map with contours (like MATLAB's gensurf)");
@@ -301,8 +319,9 @@ const CommandRegistration registration{Command{
           ->expected(3);
       surface->add_option("--fix", surface_options->fixed,
                           "name=value: hold another input at this value (default: its range midpoint)");
-      surface->add_option("-o,--output", surface_options->output, "SVG file to write")->required();
-      surface->add_option("--grid", surface_options->grid, "Points per axis, 2 to 500 (default 61)");
+      add_output_option(*surface, surface_options->output, "SVG file to write")->required();
+      surface->add_option("--grid", surface_options->grid, "Points per axis, 2 to 500 (default 61)")
+          ->check(whole_number());
       sub.footer(
           "Exit status: 0 written, 1 invalid input (e.g. an unknown variable) or an unwritable file, 2 usage "
           "error.");

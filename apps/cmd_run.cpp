@@ -12,6 +12,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "dsl/diagnostic.hpp"
 #include "fuzzy_engine/engine.hpp"
@@ -54,20 +55,9 @@ void check_overrides(const RunOverrides& o) {
                      [&](const auto& entry) { return entry.first == o.controller; }))
       throw UsageError{"--controller must be one of kinematic, dynamic; got '" + o.controller + "'"};
   }
-  if (!o.engine.empty()) {
-    const auto names = sim::engine_names();
-    if (std::none_of(names.begin(), names.end(), [&](const auto& entry) { return entry.first == o.engine; }))
-      throw UsageError{"--engine must be one of native, fuzzylite; got '" + o.engine + "'"};
-  }
-  if (!o.integrator.empty()) {
-    const auto names = sim::integrator_names();
-    if (std::none_of(names.begin(), names.end(),
-                     [&](const auto& entry) { return entry.first == o.integrator; }))
-      throw UsageError{"--integrator must be one of vehicle, rk4, semi-implicit-euler; got '" + o.integrator +
-                       "'"};
-  }
-  if (o.mu && !(std::isfinite(*o.mu) && *o.mu > 0.0 && *o.mu <= 2.0))
-    throw UsageError{"--mu must be a friction coefficient in (0, 2], got " + format_number(*o.mu, "%g")};
+  if (!o.engine.empty()) check_engine(o.engine);
+  if (!o.integrator.empty()) check_integrator(o.integrator);
+  if (o.mu) check_mu(*o.mu);
 }
 
 std::optional<sim::Scenario> load_resolved_scenario(const std::string& path, const RunOverrides& o,
@@ -200,15 +190,13 @@ const CommandRegistration registration{Command{
                      "kinematic or dynamic (default: the scenario's)");
       sub.add_option("--rulebase", o->overrides.rulebase, "Rulebase file (default: the scenario's)");
       sub.add_option("--mu", o->overrides.mu,
-                     "Floor friction: the floor gets M and every zone's mu is scaled by M / the floor's mu");
+                     "Floor friction in " + mu_range_text() +
+                         ": the floor gets M and every zone's mu is scaled by M / the floor's mu");
       sub.add_option(
           "--engine", o->overrides.engine,
           "Fuzzy engine: " + join_names(fuzzy::evaluator_backends()) + " (default: the scenario's)");
-      sub.add_option(
-          "--integrator", o->overrides.integrator,
-          "Physics integrator: vehicle (the vehicle file's), rk4 or semi-implicit-euler (default: the "
-          "scenario's)");
-      sub.add_option("--out", o->out, "Output directory: metrics.json, trace.csv, scenario.json");
+      sub.add_option("--integrator", o->overrides.integrator, integrator_help() + " (default: the scenario's)");
+      add_output_option(sub, o->out, "Output directory: metrics.json, trace.csv, scenario.json");
       sub.add_flag("--dump-scenario", o->dump_scenario,
                    "Print the resolved scenario (every default filled in, overrides applied) and exit");
       sub.add_flag("--require-goal", o->require_goal,

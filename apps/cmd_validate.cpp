@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "apps/coverage_output.hpp"
 #include "dsl/rulebase.hpp"
@@ -145,15 +146,19 @@ Runner setup_validate(CLI::App& sub) {
       "Coverage: mirror map for the symmetry check, e.g. \"course=-course,proximityRgt<->proximityLft,"
       "yawrate=-yawrate\" (default: the rulebase's properties.mirror)"));
   coverage_only.push_back(sub.add_option("--samples", options->coverage_options.samples,
-                                         "Coverage: quasi-random samples (default 1000000)"));
+                                         "Coverage: quasi-random samples (default 1000000)")
+                                  ->check(whole_number()));
   coverage_only.push_back(sub.add_option("--seed", options->coverage_options.seed,
-                                         "Coverage: seed of the sample sequence (default 1)"));
+                                         "Coverage: seed of the sample sequence, a whole number >= 0 (default 1)")
+                                  ->check(whole_number()));
   coverage_only.push_back(
       sub.add_option("--budget", options->coverage_options.box_budget,
-                     "Coverage: box evaluations the exact part may spend (default 300000)"));
+                     "Coverage: box evaluations the exact part may spend (default 300000)")
+          ->check(whole_number()));
   coverage_only.push_back(
       sub.add_option("--max-boxes", options->coverage_options.max_boxes,
-                     "Coverage: boxes listed per kind in the report (default 10; 0 = all)"));
+                     "Coverage: boxes listed per kind in the report (default 10; 0 = all)")
+          ->check(whole_number()));
   sub.footer(
       "Exit status: 0 every file valid, 1 a file has errors (or warnings, with --strict; every coverage "
       "finding is a warning), 2 usage error.");

@@ -13,6 +13,28 @@
 #include "apps/version.hpp"
 #include "dsl/diagnostic.hpp"
 
+namespace {
+
+// "fuzzynav", "fuzzynav run" or "fuzzynav plot mf": the command the arguments name, from the
+// subcommand words that lead them (options come after the subcommand names).
+std::string command_path(const CLI::App& app, int argc, char** argv) {
+  std::string path = "fuzzynav";
+  const CLI::App* current = &app;
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') break;
+    const CLI::App* next = nullptr;
+    for (const CLI::App* sub : current->get_subcommands({}))
+      if (sub->get_name() == word) next = sub;
+    if (next == nullptr) break;
+    path += " " + word;
+    current = next;
+  }
+  return path;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace fuzzynav::app;
   CLI::App app{"fuzzynav: data-driven fuzzy-logic robot navigation (Rodic & Mester, 2013)", "fuzzynav"};
@@ -51,8 +73,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "fuzzynav: error: " << e.what() << "\n"
-              << "Run `fuzzynav --help` for usage.\n";
+    // Name the (sub)command whose arguments are wrong, and where its options are listed.
+    const std::string command = command_path(app, argc, argv);
+    std::cerr << command << ": error: " << e.what() << "\n"
+              << "see " << command << " --help\n";
     return kUsage;
   }
 
@@ -60,7 +84,9 @@ int main(int argc, char** argv) {
     try {
       return runners.at(sub)();
     } catch (const UsageError& e) {
-      std::cerr << "fuzzynav " << sub->get_name() << ": error: " << e.message << "\n";
+      const std::string command = command_path(app, argc, argv);
+      std::cerr << command << ": error: " << e.message << "\n"
+                << "see " << command << " --help\n";
       return kUsage;
     } catch (const std::exception& e) {
       std::cerr << "fuzzynav " << sub->get_name() << ": error: " << e.what() << "\n";

@@ -548,6 +548,13 @@ TEST_CASE("bad input: wrong flags are usage errors (exit 2) and write nothing", 
       {"generate", "maze", "--seed", "1"},
       {"generate", "labyrinth", "--seed", "1", "-o", out},
       {"generate", "maze", "--seed", "-1", "-o", out},
+      {"bench-engine", kRulebase, "--seed", "-1"},
+      {"validate", kRulebase, "--coverage", "--seed", "-1"},
+      {"bench", kSuite, "--jobs", "-1", "--out", out},
+      {"bench", kSuite, "--integrator", "euler", "--out", out},
+      {"drive", kVehicle, "--wheels", "1,1", "--mu", "3", "--out", out},
+      {"run", kScenario, "--mu", "2.5", "--out", out},
+      {"eval", kRulebase, "course=fast"},
       {"generate", "maze", "--seed", "many", "-o", out},
       {"generate", "barn", "--seed", "1", "--fill", "2", "-o", out},
       {"generate", "maze", "--seed", "1", "--no-such-setting", "3", "-o", out},
@@ -578,10 +585,9 @@ TEST_CASE("bad input: wrong flags are usage errors (exit 2) and write nothing", 
   }
 }
 
-// Out-of-range flag values: the project rule is exit 2 (a bad flag value is a usage error), but
-// `drive` treats values that parse yet make no physical sense as invalid input (exit 1, its own
-// tests assert so). Either way the run is refused with a message naming the flag, writes
-// nothing, and keeps an earlier trace (reported to the lead: one convention for both).
+// Out-of-range flag values: the project rule is exit 2 (a flag value that parses but is out of
+// range is a usage error), in drive as in every command. The run is refused with a message
+// naming the flag, writes nothing, and keeps an earlier trace.
 TEST_CASE("bad input: out-of-range drive values are refused, naming the flag, keeping an earlier trace",
           "[cli][bad-input]") {
   const fs::path work = fresh_directory("values");
@@ -604,7 +610,7 @@ TEST_CASE("bad input: out-of-range drive values are refused, naming the flag, ke
     const RunResult r = run_fuzzynav(args);
     INFO("stderr: " << r.err);
     CHECK(r.signal == 0);
-    CHECK((r.exit_code == 1 || r.exit_code == 2));
+    CHECK(r.exit_code == 2);
     CHECK(r.err.find(flag) != std::string::npos);
     CHECK(snapshot(out) == before);
   }

@@ -210,7 +210,11 @@ TEST_CASE("bench: bad flags are usage errors, a bad suite names the line and col
                                              {"--controllers", "pid"},
                                              {"--mu", "0"},
                                              {"--mu", "0.5,0.5"},
-                                             {"--engine", "matlab"}}) {
+                                             {"--engine", "matlab"},
+                                             {"--mu", "2.5"},
+                                             {"--integrator", "euler"},
+                                             {"--jobs", "-1"},
+                                             {"--worst", "-2"}}) {
     INFO(flags[0] << " " << flags[1]);
     const auto r = bench(out, flags);
     CHECK(r.exit_code == 2);

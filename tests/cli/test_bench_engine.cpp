@@ -31,3 +31,10 @@ TEST_CASE("bench-engine text output and errors", "[cli][bench-engine]") {
   CHECK(missing.exit_code == 1);
   CHECK(missing.err.find("no/such.fll") != std::string::npos);
 }
+
+TEST_CASE("bench-engine: a negative seed is a usage error, not a wrapped one", "[cli][bench-engine]") {
+  const auto r = run_fuzzynav({"bench-engine", "rulebases/rodic_mester.fll", "--seed", "-1", "--n", "10"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("fuzzynav bench-engine: error: --seed: must be a whole number >= 0, got -1") !=
+        std::string::npos);
+}

@@ -34,3 +34,31 @@ TEST_CASE("an unknown flag is a usage error", "[cli]") {
   CHECK(r.exit_code == 2);
   CHECK(r.signal == 0);
 }
+
+TEST_CASE("a parse error names the subcommand and where its options are listed", "[cli]") {
+  struct Case {
+    std::vector<std::string> args;
+    std::string command;
+  };
+  const std::vector<Case> cases = {
+      {{"run", "scenarios/paper_labyrinth.json", "--no-such-flag"}, "fuzzynav run"},
+      {{"compare", "scenarios/paper_labyrinth.json"}, "fuzzynav compare"},  // --out is required
+      {{"generate", "maze", "--seed", "many", "-o", "x.json"}, "fuzzynav generate"},
+      {{"plot", "mf", "rulebases/rodic_mester.fll"}, "fuzzynav plot mf"},  // -o is required
+      {{"--no-such-flag"}, "fuzzynav"},
+  };
+  for (const Case& c : cases) {
+    const auto r = run_fuzzynav(c.args);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.rfind(c.command + ": error: ", 0) == 0);
+    CHECK(r.err.find("\nsee " + c.command + " --help\n") != std::string::npos);
+  }
+}
+
+TEST_CASE("a bad flag value found by a command names the command too", "[cli]") {
+  const auto r = run_fuzzynav({"run", "scenarios/paper_labyrinth.json", "--mu", "0", "--out", "x"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.rfind("fuzzynav run: error: --mu must be a friction coefficient in (0, 2], got 0\n", 0) == 0);
+  CHECK(r.err.find("see fuzzynav run --help") != std::string::npos);
+}

@@ -83,6 +83,8 @@ TEST_CASE("compare: bad flags exit 2 and write nothing", "[cli][compare]") {
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"compare", kSBend, "--mu", "5", "--out", dir.string()},
         std::vector<std::string>{"compare", kSBend, "--engine", "x", "--out", dir.string()},
+        std::vector<std::string>{"compare", kSBend, "--mu", "2.5", "--out", dir.string()},
+        std::vector<std::string>{"compare", kSBend, "--integrator", "euler", "-o", dir.string()},
         std::vector<std::string>{"compare", kSBend}}) {
     const auto r = run_fuzzynav(args);
     CHECK(r.exit_code == 2);

@@ -52,7 +52,7 @@ fs::path fresh_directory(const std::string& name) {
 }
 
 // The wall-clock metrics (sim::is_wall_clock_metric): the only fields allowed to differ.
-const std::vector<std::string> kWallClock = {"wall_time_s", "real_time_factor"};
+const std::vector<std::string> kWallClock = {"wall_time_s", "real_time_factor", "cpu_time_s"};
 
 nlohmann::json without_wall_clock(nlohmann::json metrics) {
   for (const std::string& key : kWallClock) {

@@ -81,7 +81,10 @@ TEST_CASE("drive --controller adds the reference and the mu estimate", "[cli][dr
   CHECK(csv.rows.back()[csv.column("mu_estimate")] == Approx(0.45).epsilon(0.05));
 }
 
-TEST_CASE("drive: bad values exit 1, malformed flags exit 2, no partial trace", "[cli][drive]") {
+// The project rule (README, "The fuzzynav program"): a flag value that does not parse, or parses
+// but is out of range, is a usage error (exit 2), as in run, compare and bench.
+TEST_CASE("drive: out-of-range and malformed flag values are usage errors (exit 2), no partial trace",
+          "[cli][drive]") {
   const auto dir = fresh_directory("bad");
   const std::string out = dir.string();
   struct Case {
@@ -90,10 +93,14 @@ TEST_CASE("drive: bad values exit 1, malformed flags exit 2, no partial trace", 
     std::string says;
   };
   const std::vector<Case> cases = {
-      {{"--wheels", "20,20", "--dt", "-0.001"}, 1, "--dt"},
-      {{"--wheels", "20,20", "--mu", "0"}, 1, "--mu"},
-      {{"--wheels", "20,20", "--mu", "nan"}, 1, "--mu"},
-      {{"--wheels", "nan,1"}, 1, "--wheels"},
+      {{"--wheels", "20,20", "--dt", "-0.001"}, 2, "--dt"},
+      {{"--wheels", "20,20", "--mu", "0"}, 2, "--mu"},
+      {{"--wheels", "20,20", "--mu", "nan"}, 2, "--mu"},
+      // One mu range in every command: (0, 2] (apps/cli_options.hpp, kMaxMu).
+      {{"--wheels", "20,20", "--mu", "2.5"}, 2, "--mu must be a friction coefficient in (0, 2]"},
+      {{"--wheels", "nan,1"}, 2, "--wheels"},
+      {{"--wheels", "20,20", "--time", "-1"}, 2, "--time"},
+      {{"--wheels", "20,20", "--integrator", "euler"}, 2, "vehicle, rk4, semi-implicit-euler"},
       {{"--wheels", "20"}, 2, "--wheels"},
       {{"--wheels", "a,b"}, 2, "--wheels"},
       {{"--wheels", "20,20", "--dt", "fast"}, 2, "--dt"},
@@ -142,4 +149,24 @@ TEST_CASE("drive --true-mu hands the floor's mu to the controller (ablation)", "
   const Csv csv = read_csv(dir / "trace.csv");
   CHECK(csv.rows.back()[csv.column("mu_estimate")] == 0.3);
   CHECK(run_fuzzynav({"drive", kVehicle, "--wheels", "1,1", "--true-mu", "--out", dir.string()}).exit_code == 2);
+}
+
+TEST_CASE("drive: --integrator takes vehicle (the file's own), rk4 and semi-implicit-euler; -o and --output "
+          "alias --out",
+          "[cli][drive]") {
+  const auto dir = fresh_directory("integrators");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"vehicle", "-o"}, {"rk4", "--output"}, {"semi-implicit-euler", "--out"}};
+  for (const auto& [integrator, flag] : cases) {
+    const auto out = dir / integrator;
+    const auto r = run_fuzzynav(
+        {"drive", kVehicle, "--wheels", "5,5", "--time", "0.1", "--mu", "2", "--integrator", integrator, flag,
+         out.string()});
+    INFO(integrator << ": " << r.err);
+    CHECK(r.exit_code == 0);
+    CHECK(std::filesystem::exists(out / "trace.csv"));
+    // The run's line names the integrator used; "vehicle" is robulab10.json's semi-implicit-euler.
+    CHECK(r.out.find(integrator == "vehicle" ? "(semi-implicit-euler)" : "(" + integrator + ")") !=
+          std::string::npos);
+  }
 }

@@ -157,21 +157,22 @@ TEST_CASE("eval --csv: a bad cell is reported at FILE:LINE:COL, with nothing on 
   CHECK(s.err.find(":1:6: error: expected 6 values, found 2") != std::string::npos);
 }
 
-TEST_CASE("eval: unknown, malformed, duplicate and missing inputs are errors naming them", "[cli][eval]") {
+TEST_CASE("eval: unknown and missing inputs exit 1, malformed and duplicate ones 2, each named", "[cli][eval]") {
   const auto unknown = run_fuzzynav({"eval", kRulebase, "corse=0.2"});
   CHECK(unknown.exit_code == 1);
   CHECK(unknown.err.find("unknown input 'corse'; did you mean 'course'?") != std::string::npos);
+  // Malformed arguments are usage errors (exit 2): they are wrong whatever the rulebase says.
   const auto bad = run_fuzzynav({"eval", kRulebase, "course=fast"});
-  CHECK(bad.exit_code == 1);
+  CHECK(bad.exit_code == 2);
   CHECK(bad.err.find("input 'course': 'fast' is not a number") != std::string::npos);
   const auto twice = run_fuzzynav(args({"eval", kRulebase, "course=0.1"}));
-  CHECK(twice.exit_code == 1);
+  CHECK(twice.exit_code == 2);
   CHECK(twice.err.find("input 'course' is given twice") != std::string::npos);
   const auto missing = run_fuzzynav({"eval", kRulebase, "course=0.1", "motion=1"});
   CHECK(missing.exit_code == 1);
   CHECK(missing.err.find("proximityFwd, proximityBck, proximityRgt, proximityLft") != std::string::npos);
   const auto no_equals = run_fuzzynav({"eval", kRulebase, "course"});
-  CHECK(no_equals.exit_code == 1);
+  CHECK(no_equals.exit_code == 2);
   CHECK(no_equals.out.empty());
 }
 
@@ -184,6 +185,16 @@ TEST_CASE("eval: unreadable and defective rulebases fail with the file named", "
   // The rulebase is read by dsl/'s parser: the defect is named at its line and column.
   CHECK(bad_rule.err.find("eval_bad_rule.fll:20:17: error: unknown term 'NOPE'") != std::string::npos);
   CHECK(bad_rule.out.empty());
+}
+
+TEST_CASE("eval: --engine (alias --backend) takes the engines of run, compare and bench", "[cli][eval]") {
+  const auto engine = run_fuzzynav(args({"eval", kRulebase, "--json", "--engine", "fuzzylite"}));
+  const auto backend = run_fuzzynav(args({"eval", kRulebase, "--json", "--backend", "fuzzylite"}));
+  REQUIRE(engine.exit_code == 0);
+  CHECK(engine.out == backend.out);
+  const auto bad = run_fuzzynav(args({"eval", kRulebase, "--engine", "matlab"}));
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("--engine must be one of native, fuzzylite; got 'matlab'") != std::string::npos);
 }
 
 TEST_CASE("eval: usage errors exit 2", "[cli][eval]") {

@@ -95,10 +95,31 @@ TEST_CASE("generate: bad kinds and settings are usage errors, an impossible worl
   CHECK(fraction.exit_code == 2);
   const auto seedless = run_fuzzynav({"generate", "maze", "-o", out});
   CHECK(seedless.exit_code == 2);
+  // A negative seed is refused, not wrapped to 2^64 - 1.
+  const auto negative = run_fuzzynav({"generate", "maze", "--seed", "-1", "--output", out});
+  CHECK(negative.exit_code == 2);
+  CHECK(negative.err.find("--seed: must be a whole number >= 0, got -1") != std::string::npos);
   const auto impossible = run_fuzzynav({"generate", "barn", "--seed", "1", "--fill", "0.95", "--smooth", "0",
                                         "--rows", "5", "--cols", "5", "-o", out});
   CHECK(impossible.exit_code == 1);
   CHECK(impossible.err.find("passed the checks in 1000 attempts") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
   CHECK(fs::is_empty(dir));
+}
+
+TEST_CASE("generate: -o, --out and --output name the same file", "[cli][generate]") {
+  const fs::path dir = scratch("aliases");
+  fs::create_directories(dir);
+  std::vector<std::string> texts;
+  for (const std::string flag : {"-o", "--out", "--output"}) {
+    const fs::path file = dir / (flag.substr(flag.find_first_not_of('-')) + ".json");
+    const auto r = run_fuzzynav({"generate", "room", "--seed", "3", flag, file.string()});
+    INFO(flag << ": " << r.err);
+    CHECK(r.exit_code == 0);
+    std::ifstream in(file, std::ios::binary);
+    texts.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  CHECK(!texts[0].empty());
+  CHECK(texts[0] == texts[1]);
+  CHECK(texts[1] == texts[2]);
 }

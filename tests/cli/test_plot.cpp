@@ -182,7 +182,8 @@ TEST_CASE("plot surface: a colour map with contours, a colour bar and the held i
   CHECK(r.out.find("(21 x 21 points; ") != std::string::npos);
 }
 
-TEST_CASE("plot: unknown names exit 1 with a did-you-mean and write nothing", "[cli][plot]") {
+TEST_CASE("plot: unknown names exit 1 with a did-you-mean, usage errors exit 2, and nothing is written",
+          "[cli][plot]") {
   const TempDir dir("errors");
   const std::string svg = dir.file("out.svg");
   std::ofstream(svg) << "previous";
@@ -197,13 +198,8 @@ TEST_CASE("plot: unknown names exit 1 with a did-you-mean and write nothing", "[
        "unknown input 'proximtyRgt'; did you mean 'proximityRgt'?"},
       {{"plot", "surface", rb, "course", "proximityRgt", "yawrat", "-o", svg},
        "unknown output 'yawrat'; did you mean 'yawrate'?"},
-      {{"plot", "surface", rb, "course", "course", "yawrate", "-o", svg}, "IN1 and IN2 are the same input"},
       {{"plot", "surface", rb, "course", "proximityRgt", "yawrate", "--fix", "moton=1", "-o", svg},
        "unknown input 'moton'; did you mean 'motion'?"},
-      {{"plot", "surface", rb, "course", "proximityRgt", "yawrate", "--fix", "course=1", "-o", svg},
-       "--fix course: 'course' is an axis of the surface"},
-      {{"plot", "surface", rb, "course", "proximityRgt", "yawrate", "--fix", "motion=fast", "-o", svg},
-       "--fix motion: 'fast' is not a number"},
   };
   for (const Bad& b : bad) {
     const auto r = run_fuzzynav(b.args);
@@ -211,6 +207,27 @@ TEST_CASE("plot: unknown names exit 1 with a did-you-mean and write nothing", "[
     CHECK(r.exit_code == 1);
     CHECK(r.err.rfind("fuzzynav plot: error: " + b.message, 0) == 0);
     CHECK(read(svg) == "previous");  // the existing file is untouched
+  }
+  // What the command line gets wrong by itself is a usage error (exit 2), as in every command;
+  // the names above depend on the rulebase (exit 1).
+  const std::vector<Bad> usage = {
+      {{"plot", "surface", rb, "course", "course", "yawrate", "-o", svg}, "IN1 and IN2 are the same input"},
+      {{"plot", "surface", rb, "course", "proximityRgt", "yawrate", "--fix", "course=1", "-o", svg},
+       "--fix course: 'course' is an axis of the surface"},
+      {{"plot", "surface", rb, "course", "proximityRgt", "yawrate", "--fix", "motion=fast", "-o", svg},
+       "--fix motion: 'fast' is not a number"},
+      {{"plot", "surface", rb, "course", "proximityRgt", "yawrate", "--fix", "motion=1", "--fix", "motion=2",
+        "-o", svg},
+       "--fix motion is given twice"},
+      {{"plot", "surface", rb, "course", "proximityRgt", "yawrate", "--grid", "-5", "-o", svg}, ""},
+  };
+  for (const Bad& b : usage) {
+    const auto r = run_fuzzynav(b.args);
+    INFO(b.message << "\n" << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.rfind("fuzzynav plot surface: error: " + b.message, 0) == 0);
+    CHECK(r.err.find("see fuzzynav plot surface --help") != std::string::npos);
+    CHECK(read(svg) == "previous");
   }
   CHECK(run_fuzzynav({"plot", "mf", rb, "-o", dir.file("no/such/dir/out.svg")}).exit_code == 1);
   CHECK(

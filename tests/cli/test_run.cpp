@@ -130,7 +130,8 @@ TEST_CASE("run: bad flags exit 2, bad files exit 1 naming them, and nothing is w
       {{kSBend, "--mu", "-0.5"}, 2, "--mu"},
       {{kSBend, "--mu", "nan"}, 2, "--mu"},
       {{kSBend, "--mu", "slippery"}, 2, "--mu"},
-      {{kSBend, "--integrator", "euler"}, 2, "semi-implicit-euler"},
+      {{kSBend, "--integrator", "euler"}, 2, "--integrator must be one of vehicle, rk4, semi-implicit-euler"},
+      {{kSBend, "--mu", "2.5"}, 2, "--mu must be a friction coefficient in (0, 2], got 2.5"},
       {{"scenarios/no_such_file.json"}, 1, "no_such_file.json"},
       {{kSBend, "--rulebase", "tests/sim/data/wrong_inputs.fll"}, 1, "six inputs"},
       {{kSBend, "--rulebase", "rulebases/missing.fll"}, 1, "missing.fll"},
@@ -161,4 +162,16 @@ TEST_CASE("run: a scenario with a JSON error is reported at FILE:LINE:COL", "[cl
   CHECK(r.err.find("broken.json:4:") != std::string::npos);
   CHECK(r.err.find("/goal_radius") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+TEST_CASE("run: -o and --output are --out, --integrator vehicle is the scenario's vehicle setting",
+          "[cli][run]") {
+  const auto dir = fresh_directory("aliases");
+  for (const std::string flag : {"-o", "--output"}) {
+    const auto out = dir / flag.substr(flag.find_first_not_of('-'));
+    const auto r = run_fuzzynav({"run", kSBend, "--integrator", "vehicle", "--mu", "2", flag, out.string()});
+    INFO(flag << ": " << r.err);
+    CHECK(r.exit_code == 0);
+    CHECK(std::filesystem::exists(out / "metrics.json"));
+  }
 }

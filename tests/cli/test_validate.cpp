@@ -94,3 +94,13 @@ TEST_CASE("validate: no file is a usage error", "[cli][validate]") {
   const auto r = run_fuzzynav({"validate"});
   CHECK(r.exit_code == 2);
 }
+
+TEST_CASE("validate --coverage: a negative seed or sample count is a usage error", "[cli][validate]") {
+  for (const std::string flag : {"--seed", "--samples", "--budget", "--max-boxes"}) {
+    const auto r = run_fuzzynav({"validate", "rulebases/rodic_mester.fll", "--coverage", flag, "-1"});
+    INFO(flag << ": " << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("fuzzynav validate: error: " + flag + ": must be a whole number >= 0, got -1") !=
+          std::string::npos);
+  }
+}

@@ -1,0 +1,39 @@
+// Options and value checks that several subcommands share, so that one flag means the same
+// thing, accepts the same values and fails the same way in every command (README, "The
+// `fuzzynav` program"). A value that parses but is out of range is a usage error (exit 2):
+// the checks throw app::UsageError.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+
+namespace fuzzynav::app {
+
+// Floor friction given on the command line (--mu of drive, run, compare, bench): (0, kMaxMu].
+// The scenario format's limit for any mu (sim/scenario.hpp, `Limits::positive(2.0)`).
+inline constexpr double kMaxMu = 2.0;
+// "(0, 2]", for help texts and messages.
+std::string mu_range_text();
+// UsageError "FLAG must be a friction coefficient in (0, 2], got V" unless 0 < mu <= kMaxMu.
+void check_mu(double mu, const std::string& flag = "--mu");
+
+// --integrator of drive, run, compare and bench: "vehicle" (the vehicle file's own setting, the
+// default), "rk4" or "semi-implicit-euler". UsageError for anything else.
+void check_integrator(const std::string& name);
+std::string integrator_help();  // the help text of --integrator
+
+// --engine of eval, run, compare and bench: "native" or "fuzzylite". UsageError otherwise.
+void check_engine(const std::string& name, const std::string& flag = "--engine");
+
+// The output of a command that writes a file or a directory: -o, --out and --output are the
+// same option everywhere.
+CLI::Option* add_output_option(CLI::App& app, std::string& target, const std::string& help);
+
+// For seeds and counts read into unsigned values: a whole number >= 0. CLI11 reads "-1" into an
+// unsigned value as 2^64 - 1 (strtoull wraps); this validator refuses a leading minus sign, so
+// `--seed -1` is a usage error (exit 2) in every command. Use: add_option(...)->check(whole_number()).
+CLI::Validator whole_number();
+
+}  // namespace fuzzynav::app
