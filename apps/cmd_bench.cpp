@@ -20,6 +20,7 @@
 
 #include "apps/cli_options.hpp"
 #include "apps/command.hpp"
+#include "apps/navigator_loader.hpp"
 #include "report/html_report.hpp"
 #include "report/map.hpp"
 #include "report/plot.hpp"
@@ -69,42 +70,19 @@ std::unique_ptr<BenchInputs> load_bench_inputs(const std::string& suite_path, co
   inputs->suite = std::move(*load.suite);
   inputs->suite_path = absolute_path(suite_path);
   if (!rulebase.empty()) inputs->suite.rulebase = absolute_path(rulebase);
-  if (inputs->suite.rulebase.empty()) {
-    err << suite_path << ": error: the suite names no rulebase; give one with --rulebase FILE\n";
-    return nullptr;
-  }
 
-  inputs->vehicle = vehicle::table_a1();
-  if (!inputs->suite.vehicle.empty()) {
-    const vehicle::ParamsLoad params = vehicle::load_params_file(inputs->suite.vehicle);
-    err << dsl::format(params.diagnostics);
-    if (!params.ok()) return nullptr;
-    inputs->vehicle = *params.params;
-  }
-  inputs->footprint = sim::footprint_of(inputs->vehicle);
-
-  std::optional<LoadedRulebase> loaded = load_rulebase_or_report(inputs->suite.rulebase, err);
+  std::optional<LoadedNavigator> loaded =
+      load_navigator({suite_path, "suite", inputs->suite.vehicle, inputs->suite.rulebase, engine}, err);
   if (!loaded) return nullptr;
-  inputs->rulebase = std::move(*loaded);
-  const sim::NavigatorBindingResult bound = sim::bind_navigator(*inputs->rulebase.model);
-  if (!bound.binding) {
-    err << inputs->rulebase.path << ": error: " << bound.error << "\n";
-    return nullptr;
-  }
-  const std::string backend = engine.empty() ? "native" : engine;
-  try {
-    inputs->navigator = fuzzy::make_evaluator(
-        backend, *inputs->rulebase.model,
-        inputs->rulebase.format == "fll" ? std::string_view(inputs->rulebase.text) : std::string_view());
-  } catch (const std::exception& e) {
-    err << inputs->rulebase.path << ": error: the " << backend
-        << " engine cannot evaluate this rulebase: " << e.what() << "\n";
-    return nullptr;
-  }
+  inputs->vehicle = std::move(loaded->vehicle);
+  inputs->rulebase = std::move(loaded->rulebase);
+  inputs->navigator = std::move(loaded->navigator);
+  inputs->footprint = sim::footprint_of(inputs->vehicle);
+  const std::string backend = loaded->engine;
   sim::BatchContext& c = inputs->context;
   c.vehicle = &inputs->vehicle;
   c.navigator = inputs->navigator.get();
-  c.binding = *bound.binding;
+  c.binding = loaded->binding;
   for (const auto& [name, kind] : sim::engine_names())
     if (name == backend) c.engine = kind;
   c.nominal_speed = inputs->suite.nominal_speed;

@@ -93,7 +93,7 @@ std::vector<sim::Pose2> poses_of(const sim::RunResult& result) {
 // Fig. 7 / 9: the world with one controller's left and right wheel traces.
 std::string wheel_trace_map(const PreparedRun& prepared, const ControllerRun& run) {
   const report::WheelTraces wheels =
-      report::wheel_traces(poses_of(run.result), prepared.vehicle.track, prepared.vehicle.axle_offset);
+      report::wheel_traces(poses_of(run.result), prepared.vehicle().track, prepared.vehicle().axle_offset);
   const std::string colour = colour_of(run.name);
   std::vector<report::MapTrace> traces{{"left wheel", colour, wheels.left, 1.3, false},
                                        {"right wheel", colour, wheels.right, 1.3, true}};
@@ -105,7 +105,7 @@ std::string wheel_trace_map(const PreparedRun& prepared, const ControllerRun& ru
                   " at " + report::format_number(run.result.metrics.sim_time_s, 1) + " s";
   options.max_width_px = 620;
   options.max_height_px = 520;
-  options.footprint = sim::footprint_of(prepared.vehicle);
+  options.footprint = sim::footprint_of(prepared.vehicle());
   return report::map_svg(run.scenario, traces, options, markers);
 }
 
@@ -180,7 +180,7 @@ std::string report_html(const CompareOptions& o, const PreparedRun& prepared,
   std::vector<std::pair<std::string, std::string>> facts{
       {"scenario", o.scenario},
       {"description", s.description},
-      {"rulebase", prepared.rulebase.path},
+      {"rulebase", prepared.rulebase().path},
       {"engine", std::string(sim::name_of(s.engine))},
       {"floor mu", report::format_number(s.ground.mu, 2) + (o.overrides.mu ? " (--mu)" : "")},
       {"vehicle", s.vehicle.empty() ? "built-in Table A1" : s.vehicle},
@@ -208,7 +208,6 @@ std::string report_html(const CompareOptions& o, const PreparedRun& prepared,
 }
 
 int run_compare(const CompareOptions& o) {
-  check_overrides(o.overrides);
   const std::optional<PreparedRun> prepared = prepare_run(o.scenario, o.overrides, std::cerr);
   if (!prepared) return kFailure;
 

@@ -18,7 +18,6 @@
 #include "fuzzy_engine/engine.hpp"
 #include "sim/output.hpp"
 #include "sim/run_output.hpp"
-#include "vehicle/params_json.hpp"
 
 namespace fuzzynav::app {
 
@@ -42,9 +41,9 @@ sim::RunSetup PreparedRun::setup(const sim::Scenario* with) const {
   sim::RunSetup s;
   s.scenario = with != nullptr ? with : &scenario;
   s.world = world.get();
-  s.vehicle = &vehicle;
-  s.navigator = navigator.get();
-  s.binding = binding;
+  s.vehicle = &loaded.vehicle;
+  s.navigator = loaded.navigator.get();
+  s.binding = loaded.binding;
   return s;
 }
 
@@ -84,40 +83,13 @@ std::optional<PreparedRun> prepare_run(const std::string& scenario_path, const R
   if (!scenario) return std::nullopt;
   PreparedRun p;
   p.scenario = std::move(*scenario);
-
-  if (p.scenario.vehicle.empty()) {
-    p.vehicle = vehicle::table_a1();
-  } else {
-    const vehicle::ParamsLoad load = vehicle::load_params_file(p.scenario.vehicle);
-    err << dsl::format(load.diagnostics);
-    if (!load.ok()) return std::nullopt;
-    p.vehicle = *load.params;
-  }
-  p.vehicle.time_step = p.scenario.timing.physics_step;
-
-  if (p.scenario.rulebase.empty()) {
-    err << scenario_path << ": error: the scenario names no rulebase; give one with --rulebase FILE\n";
-    return std::nullopt;
-  }
-  std::optional<LoadedRulebase> rulebase = load_rulebase_or_report(p.scenario.rulebase, err);
-  if (!rulebase) return std::nullopt;
-  p.rulebase = std::move(*rulebase);
-  const sim::NavigatorBindingResult bound = sim::bind_navigator(*p.rulebase.model);
-  if (!bound.binding) {
-    err << p.rulebase.path << ": error: " << bound.error << "\n";
-    return std::nullopt;
-  }
-  p.binding = *bound.binding;
-  const std::string backend(sim::name_of(p.scenario.engine));
-  try {
-    p.navigator = fuzzy::make_evaluator(
-        backend, *p.rulebase.model,
-        p.rulebase.format == "fll" ? std::string_view(p.rulebase.text) : std::string_view());
-  } catch (const std::exception& e) {
-    err << p.rulebase.path << ": error: the " << backend
-        << " engine cannot evaluate this rulebase: " << e.what() << "\n";
-    return std::nullopt;
-  }
+  std::optional<LoadedNavigator> loaded =
+      load_navigator({scenario_path, "scenario", p.scenario.vehicle, p.scenario.rulebase,
+                      std::string(sim::name_of(p.scenario.engine))},
+                     err);
+  if (!loaded) return std::nullopt;
+  p.loaded = std::move(*loaded);
+  p.loaded.vehicle.time_step = p.scenario.timing.physics_step;
   p.world = std::make_unique<sim::World>(p.scenario);
   p.regions = sim::regions_from_metadata(p.scenario);
   return p;
@@ -153,7 +125,6 @@ int run_command(const RunCommandOptions& o) {
     return kSuccess;
   }
   if (o.out.empty()) throw UsageError{"--out DIR is required (or --dump-scenario)"};
-  check_overrides(o.overrides);
   const std::optional<PreparedRun> prepared = prepare_run(o.scenario, o.overrides, std::cerr);
   if (!prepared) return kFailure;
 

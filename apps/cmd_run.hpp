@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "apps/rulebase_loader.hpp"
+#include "apps/navigator_loader.hpp"
 #include "fuzzy_engine/evaluator.hpp"
 #include "sim/run.hpp"
 #include "sim/scenario.hpp"
@@ -30,12 +30,12 @@ struct RunOverrides {
 // made from it (RunSetup points into this object, which must outlive the runs).
 struct PreparedRun {
   sim::Scenario scenario;  // with the overrides applied (the resolved scenario)
-  vehicle::Params vehicle;
-  LoadedRulebase rulebase;
+  LoadedNavigator loaded;  // vehicle (time step from the scenario), rulebase, evaluator, binding
   std::unique_ptr<sim::World> world;
-  std::unique_ptr<fuzzy::Evaluator> navigator;
-  sim::NavigatorBinding binding;
   std::vector<sim::Region> regions;
+
+  const vehicle::Params& vehicle() const { return loaded.vehicle; }
+  const LoadedRulebase& rulebase() const { return loaded.rulebase; }
 
   sim::RunSetup setup(const sim::Scenario* scenario = nullptr) const;
 };

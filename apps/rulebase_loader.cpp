@@ -45,9 +45,10 @@ LoadedRulebase load_rulebase(const std::string& path) {
   return result;
 }
 
-std::optional<LoadedRulebase> load_rulebase_or_report(const std::string& path, std::ostream& err) {
+std::optional<LoadedRulebase> load_rulebase_or_report(const std::string& path, std::ostream& err,
+                                                      bool compile_check) {
   LoadedRulebase loaded = load_rulebase(path);
-  if (loaded.model) {
+  if (loaded.model && compile_check) {
     try {
       (void)fuzzy::compile(*loaded.model);
     } catch (const fuzzy::CompileError& e) {

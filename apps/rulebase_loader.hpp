@@ -26,7 +26,10 @@ LoadedRulebase load_rulebase(const std::string& path);
 
 // Loads `path`; prints its diagnostics (warnings too) to `err` as FILE:LINE:COL: messages and
 // returns std::nullopt if there was an error, in which case the command exits with status 1.
-// The model is also compiled once, so that a model the engine rejects is reported here.
-std::optional<LoadedRulebase> load_rulebase_or_report(const std::string& path, std::ostream& err);
+// With `compile_check`, the model is also compiled once, so that a model the engine rejects is
+// reported here (a caller that compiles it anyway, e.g. into a native evaluator, passes false
+// and reports fuzzy::CompileError itself).
+std::optional<LoadedRulebase> load_rulebase_or_report(const std::string& path, std::ostream& err,
+                                                      bool compile_check = true);
 
 }  // namespace fuzzynav::app
