@@ -321,7 +321,10 @@ struct Simulation::Impl {
     return zone < 0 ? base_ground : zone_grounds[static_cast<std::size_t>(zone)];
   }
 
-  void run() noexcept {
+  // Not noexcept: the navigator's evaluate is a virtual call that the fuzzylite backend may leave
+  // with an exception (std::bad_alloc, fl::Exception); the native engine's never throws, and
+  // nothing else here does (buffers are sized in the constructor).
+  void run() {
     Metrics& m = result.metrics;
     const auto wall_start = std::chrono::steady_clock::now();
     const double cpu_start = thread_cpu_seconds();
@@ -391,7 +394,10 @@ struct Simulation::Impl {
 
       if (navigation_step) {
         // The navigator sees the world through the sensors and itself through localisation.
-        const RangeReadings readings = sensors.read(pose, noisy_sensors ? &sensor_noise : nullptr);
+        // The rays are cast once: the navigator gets the noisy readings, the centre-deviation
+        // metric the true ones (add_noise draws the same deviates read(pose, &noise) would).
+        const RangeReadings truth = sensors.read(pose, nullptr);
+        const RangeReadings readings = noisy_sensors ? sensors.add_noise(truth, sensor_noise) : truth;
         Pose2 measured = pose;
         measured.x += localisation_noise.normal(loc.position_sigma);
         measured.y += localisation_noise.normal(loc.position_sigma);
@@ -412,7 +418,6 @@ struct Simulation::Impl {
         }
 
         // Centre of the corridor: from the side clearances, where both walls are in range.
-        const RangeReadings truth = noisy_sensors ? sensors.read(pose, nullptr) : readings;
         if (truth[Sector::Left].seen && truth[Sector::Right].seen) {
           const double deviation = 0.5 * (truth.left() - truth.right());
           center_sum_squares += deviation * deviation;
@@ -595,9 +600,14 @@ const RunResult& Simulation::run() {
   return impl_->result;
 }
 
+RunResult Simulation::take_result() {
+  run();
+  return std::move(impl_->result);
+}
+
 RunResult run(const RunSetup& setup, const RunOptions& options) {
   Simulation simulation(setup, options);
-  return simulation.run();
+  return simulation.take_result();  // moved: a result with a full trace is up to 30 MB
 }
 
 }  // namespace fuzzynav::sim

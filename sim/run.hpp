@@ -8,10 +8,11 @@
 // controller, its clone of the evaluator, sensors' caches, noise generators, traces). Any
 // number of Simulations may run at once on different threads over the same shared objects.
 //
-// The step loop (Simulation::run) allocates nothing and throws nothing: traces and buffers are
-// sized by the constructor from the time limit, and numeric faults end the run as "diverged"
-// (with the time and the variable) instead of propagating a NaN. This holds for the native
-// fuzzy engine; the fuzzylite backend allocates inside its own evaluation.
+// The step loop (Simulation::run) allocates nothing and throws nothing of its own: traces and
+// buffers are sized by the constructor from the time limit, and numeric faults end the run as
+// "diverged" (with the time and the variable) instead of propagating a NaN. With the native
+// fuzzy engine the whole run throws nothing; the fuzzylite backend allocates inside its own
+// evaluation and whatever it throws (std::bad_alloc, fl::Exception) leaves run().
 #pragma once
 
 #include <array>
@@ -195,8 +196,11 @@ class Simulation {
   Simulation& operator=(const Simulation&) = delete;
 
   // Runs from the start pose to the end (once; later calls return the same result).
-  // Allocates nothing, throws nothing.
+  // Allocates nothing; throws only what the navigator's evaluator throws (the native engine:
+  // nothing; see the top of this file).
   const RunResult& run();
+  // run(), then the result moved out (the Simulation keeps an empty one).
+  RunResult take_result();
 
  private:
   struct Impl;

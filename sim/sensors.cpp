@@ -26,7 +26,17 @@ RangeSensors::RangeSensors(const World& world, const SensorSetup& setup, const F
       rays_[s].push_back({unit_vector(angle), footprint_extent(footprint, angle)});
 }
 
+RangeReadings RangeSensors::add_noise(const RangeReadings& truth, Random& noise) const {
+  RangeReadings readings = truth;
+  for (SectorReading& reading : readings.sectors) {
+    const double deviate = noise.normal(setup_.noise_sigma);
+    if (reading.seen) reading.distance = std::clamp(reading.distance + deviate, 0.0, setup_.range);
+  }
+  return readings;
+}
+
 RangeReadings RangeSensors::read(const Pose2& pose, Random* noise) {
+  if (noise != nullptr) return add_noise(read(pose, nullptr), *noise);
   const std::span<const std::uint32_t> candidates = local_.near(pose.position());
   const double c = std::cos(pose.heading), s = std::sin(pose.heading);
   RangeReadings readings;
@@ -46,8 +56,7 @@ RangeReadings RangeSensors::read(const Pose2& pose, Random* noise) {
         reading.hit = hit->point;
       }
     }
-    const double deviate = noise != nullptr ? noise->normal(setup_.noise_sigma) : 0.0;
-    reading.distance = reading.seen ? std::clamp(nearest + deviate, 0.0, setup_.range) : setup_.nothing_seen;
+    reading.distance = reading.seen ? nearest : setup_.nothing_seen;  // nearest is within [0, range]
   }
   return readings;
 }

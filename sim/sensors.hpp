@@ -47,6 +47,10 @@ class RangeSensors {
   // Reads the four sectors at `pose`. With noise, draws four deviates from `noise` per call
   // (whether or not a sector sees anything), so the stream does not depend on the world.
   RangeReadings read(const Pose2& pose, Random* noise = nullptr);
+  // `truth` (read without noise) as read(pose, &noise) gives it: the same four deviates drawn in
+  // sector order, a seen sector's distance plus its deviate clamped to [0, range]. Lets a caller
+  // that needs both the true and the noisy readings cast the rays once.
+  RangeReadings add_noise(const RangeReadings& truth, Random& noise) const;
 
   const SensorSetup& setup() const { return setup_; }
   long index_queries() const { return local_.refreshes(); }
