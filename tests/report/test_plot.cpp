@@ -26,19 +26,33 @@ bool contains(const std::vector<std::string>& v, const std::string& s) {
   return std::find(v.begin(), v.end(), s) != v.end();
 }
 
-// Every id in the document is unique and every url(#id) reference points to one of them.
-void check_ids(const fuzzynav::test::XmlCheck& xml) {
+// Every id in the document is unique and every url(#id) reference (clip-path, fill, ...) points
+// to one of them. `clipped`: the document clips its series to the plot area (line charts), so it
+// must have at least one reference, else the check could pass on a document that has none; a
+// surface plot draws its cells unclipped and must have neither ids nor references.
+void check_ids(const fuzzynav::test::XmlCheck& xml, bool clipped) {
   std::set<std::string> ids;
   for (const auto& e : xml.elements) {
     const auto it = e.attributes.find("id");
     if (it != e.attributes.end()) CHECK(ids.insert(it->second).second);
   }
-  for (const auto& e : xml.elements) {
-    const auto it = e.attributes.find("clip-path");
-    if (it == e.attributes.end()) continue;
-    const std::string& ref = it->second;
-    REQUIRE(ref.rfind("url(#", 0) == 0);
-    CHECK(ids.count(ref.substr(5, ref.size() - 6)) == 1);
+  std::size_t references = 0;
+  for (const auto& e : xml.elements)
+    for (const auto& [name, value] : e.attributes) {
+      const auto start = value.find("url(#");
+      if (start == std::string::npos) continue;
+      const auto end = value.find(')', start);
+      REQUIRE(end != std::string::npos);
+      INFO(name << "=\"" << value << "\"");
+      CHECK(ids.count(value.substr(start + 5, end - start - 5)) == 1);
+      ++references;
+    }
+  if (clipped) {
+    CHECK(references > 0);
+    CHECK(!ids.empty());
+  } else {
+    CHECK(references == 0);
+    CHECK(ids.empty());
   }
 }
 
@@ -149,7 +163,7 @@ TEST_CASE("a line chart is a well-formed SVG with one polyline per series", "[pl
   // x data 0..46 widened to 0..50 with steps of 10.
   CHECK(contains(labels, "0"));
   CHECK(contains(labels, "50"));
-  check_ids(xml);
+  check_ids(xml, true);
 }
 
 TEST_CASE("a fixed y range is kept and labels its ends", "[plot][chart]") {
@@ -233,7 +247,7 @@ TEST_CASE("a grid of charts has one panel each and unique clip ids", "[plot][cha
     if (e.name == "g" && e.attributes.count("class") && e.attributes.at("class") == "line-chart") ++panels;
   CHECK(panels == 6);
   CHECK(xml.count("clipPath") == 6);
-  check_ids(xml);
+  check_ids(xml, true);
 }
 
 TEST_CASE("contours of a plane are straight lines at the right place", "[plot][surface]") {
@@ -322,7 +336,7 @@ TEST_CASE("a surface plot is a well-formed SVG with cells, contours and a colour
   CHECK(contains(labels, "course [rad]"));
   CHECK(contains(labels, "proximityRgt [m]"));
   CHECK(contains(labels, "yawrate [rad/s]"));
-  check_ids(xml);
+  check_ids(xml, false);
 }
 
 TEST_CASE("contour levels: nice values strictly inside the value range, or as given", "[plot][surface]") {

@@ -3,6 +3,8 @@
 // disturbs no other test).
 #include <catch2/catch.hpp>
 
+#include "../allocation_counter.hpp"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -10,45 +12,16 @@
 #include "run_fixture.hpp"
 #include "sim/run.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-
-void* counted_allocation(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-
-template <typename Work>
-long allocations_during(Work&& work) {
-  g_allocations = 0;
-  g_counting = true;
-  work();
-  g_counting = false;
-  return g_allocations.load();
-}
-}  // namespace
-
-void* operator new(std::size_t size) { return counted_allocation(size); }
-void* operator new[](std::size_t size) { return counted_allocation(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return counted_allocation(size);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+using fuzzynav::test::allocations_during;
 
 using namespace fuzzynav;
 
 TEST_CASE("the counter sees allocations (the test can fail)", "[allocations]") {
   CHECK(allocations_during([] { delete new int(3); }) == 1);
+  struct alignas(64) Wide {  // over-aligned: the aligned operator new, counted too
+    char bytes[64];
+  };
+  CHECK(allocations_during([] { delete new Wide; }) == 1);
 }
 
 TEST_CASE("the step loop allocates nothing (native engine, both controllers)", "[allocations]") {

@@ -74,6 +74,10 @@ TEST_CASE("rays hit circles, rotated rectangles and polygons", "[world][ray]") {
     CHECK(hit->normal.y == Approx(0.5).margin(kTight));  // (point - centre) / r = (-0.866, 0.5)
     hit = world.cast_ray({0, 1.0}, {1, 0}, 10);          // tangent
     REQUIRE(hit);
+    // Tangent: the hit is where the quadratic's discriminant is 0, and the distance is
+    // b - sqrt(disc). Rounding leaves disc off by a few eps * |origin - centre|^2 (26 here, so
+    // ~1e-14), and the square root turns that into an error of about sqrt(1e-14) = 1e-7 in the
+    // distance: 1e-6 is that bound with a factor of 10, where kTight (1e-9) could fail.
     CHECK(hit->distance == Approx(5.0).margin(1e-6));
     CHECK_FALSE(world.cast_ray({0, 1.01}, {1, 0}, 10));
   }
