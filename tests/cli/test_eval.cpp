@@ -14,7 +14,7 @@ using fuzzynav::test::run_fuzzynav;
 
 namespace {
 
-const std::string kRulebase = "rulebases/rodic_mester.fll";
+const std::string kRulebase = "tests/cli/data/rodic_mester_frozen.fll";
 const std::vector<std::string> kInputs{"course=0.2",       "proximityFwd=3", "proximityBck=3",
                                        "proximityRgt=0.4", "proximityLft=3", "motion=1"};
 

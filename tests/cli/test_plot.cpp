@@ -114,7 +114,7 @@ std::string chromium_dom(const std::string& file, const TempDir& dir) {
 TEST_CASE("plot mf: every term of every variable, one panel each, as well-formed SVG", "[cli][plot]") {
   const TempDir dir("mf");
   const std::string svg = dir.file("mf.svg");
-  const auto r = run_fuzzynav({"plot", "mf", "rulebases/rodic_mester.fll", "-o", svg});
+  const auto r = run_fuzzynav({"plot", "mf", "tests/cli/data/rodic_mester_frozen.fll", "-o", svg});
   INFO(r.err);
   CHECK(r.exit_code == 0);
   CHECK(r.out == svg + ": membership functions of 8 variables\n");
@@ -136,7 +136,7 @@ TEST_CASE("plot mf: every term of every variable, one panel each, as well-formed
 TEST_CASE("plot mf: named variables only, and the curves peak where the terms do", "[cli][plot]") {
   const TempDir dir("mf_course");
   const std::string svg = dir.file("course.svg");
-  const auto r = run_fuzzynav({"plot", "mf", "rulebases/rodic_mester.fll", "course", "-o", svg});
+  const auto r = run_fuzzynav({"plot", "mf", "tests/cli/data/rodic_mester_frozen.fll", "course", "-o", svg});
   CHECK(r.exit_code == 0);
   const XmlCheck xml = check_xml(read(svg));
   REQUIRE(xml.ok);
@@ -152,7 +152,7 @@ TEST_CASE("plot mf: named variables only, and the curves peak where the terms do
   CHECK_FALSE(has_text(xml, "motion (input)"));
 
   const auto two =
-      run_fuzzynav({"plot", "mf", "rulebases/rodic_mester.json", "proximityFwd", "yawrate", "-o", svg});
+      run_fuzzynav({"plot", "mf", "tests/cli/data/rodic_mester_frozen.json", "proximityFwd", "yawrate", "-o", svg});
   CHECK(two.exit_code == 0);
   const XmlCheck both = check_xml(read(svg));
   REQUIRE(both.ok);
@@ -164,7 +164,7 @@ TEST_CASE("plot surface: a colour map with contours, a colour bar and the held i
   const TempDir dir("surface");
   const std::string svg = dir.file("surface.svg");
   const auto r =
-      run_fuzzynav({"plot", "surface", "rulebases/rodic_mester.fll", "course", "proximityRgt", "yawrate",
+      run_fuzzynav({"plot", "surface", "tests/cli/data/rodic_mester_frozen.fll", "course", "proximityRgt", "yawrate",
                     "--fix", "proximityFwd=3", "--fix", "motion=1", "--grid", "21", "-o", svg});
   INFO(r.err);
   CHECK(r.exit_code == 0);
@@ -187,7 +187,7 @@ TEST_CASE("plot: unknown names exit 1 with a did-you-mean, usage errors exit 2, 
   const TempDir dir("errors");
   const std::string svg = dir.file("out.svg");
   std::ofstream(svg) << "previous";
-  const std::string rb = "rulebases/rodic_mester.fll";
+  const std::string rb = "tests/cli/data/rodic_mester_frozen.fll";
   struct Bad {
     std::vector<std::string> args;
     std::string message;
@@ -243,8 +243,8 @@ TEST_CASE("plot: the SVGs open in Chromium (when it is installed)", "[cli][plot]
   const TempDir dir("chromium");
   const std::string mf = dir.file("mf.svg");
   const std::string surface = dir.file("surface.svg");
-  REQUIRE(run_fuzzynav({"plot", "mf", "rulebases/rodic_mester.fll", "-o", mf}).exit_code == 0);
-  REQUIRE(run_fuzzynav({"plot", "surface", "rulebases/rodic_mester.fll", "proximityFwd", "motion", "speed",
+  REQUIRE(run_fuzzynav({"plot", "mf", "tests/cli/data/rodic_mester_frozen.fll", "-o", mf}).exit_code == 0);
+  REQUIRE(run_fuzzynav({"plot", "surface", "tests/cli/data/rodic_mester_frozen.fll", "proximityFwd", "motion", "speed",
                         "-o", surface})
               .exit_code == 0);
   for (const std::string& file : {mf, surface}) {

@@ -85,9 +85,9 @@ TEST_CASE("validate: missing, binary and unknown-format files are invalid input,
 }
 
 TEST_CASE("validate: the shipped rulebase is valid", "[cli][validate]") {
-  const auto r = run_fuzzynav({"validate", "rulebases/rodic_mester.fll"});
+  const auto r = run_fuzzynav({"validate", "tests/cli/data/rodic_mester_frozen.fll"});
   CHECK(r.exit_code == 0);
-  CHECK(r.out.rfind("rulebases/rodic_mester.fll: valid (6 inputs, 2 outputs, 13 rules", 0) == 0);
+  CHECK(r.out.rfind("tests/cli/data/rodic_mester_frozen.fll: valid (6 inputs, 2 outputs, 13 rules", 0) == 0);
 }
 
 TEST_CASE("validate: no file is a usage error", "[cli][validate]") {
@@ -97,7 +97,7 @@ TEST_CASE("validate: no file is a usage error", "[cli][validate]") {
 
 TEST_CASE("validate --coverage: a negative seed or sample count is a usage error", "[cli][validate]") {
   for (const std::string flag : {"--seed", "--samples", "--budget", "--max-boxes"}) {
-    const auto r = run_fuzzynav({"validate", "rulebases/rodic_mester.fll", "--coverage", flag, "-1"});
+    const auto r = run_fuzzynav({"validate", "tests/cli/data/rodic_mester_frozen.fll", "--coverage", flag, "-1"});
     INFO(flag << ": " << r.err);
     CHECK(r.exit_code == 2);
     CHECK(r.err.find("fuzzynav validate: error: " + flag + ": must be a whole number >= 0, got -1") !=
