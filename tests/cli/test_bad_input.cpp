@@ -616,7 +616,7 @@ TEST_CASE("bad input: out-of-range drive values are refused, naming the flag, ke
   }
 }
 
-TEST_CASE("bad input: an output that cannot be written is an error naming it; nothing else is written",
+TEST_CASE("bad input: an output that cannot be written is an error naming it, and nothing else is written",
           "[cli][bad-input]") {
   const fs::path work = fresh_directory("outputs");
   // --out names an existing regular file, not a directory.

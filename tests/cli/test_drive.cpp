@@ -151,7 +151,7 @@ TEST_CASE("drive --true-mu hands the floor's mu to the controller (ablation)", "
   CHECK(run_fuzzynav({"drive", kVehicle, "--wheels", "1,1", "--true-mu", "--out", dir.string()}).exit_code == 2);
 }
 
-TEST_CASE("drive: --integrator takes vehicle (the file's own), rk4 and semi-implicit-euler; -o and --output "
+TEST_CASE("drive: --integrator takes vehicle (the file's own), rk4 and semi-implicit-euler, and -o and --output "
           "alias --out",
           "[cli][drive]") {
   const auto dir = fresh_directory("integrators");
