@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "apps/cmd_run.hpp"
+#include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "report/html_report.hpp"
 #include "report/map.hpp"
@@ -92,7 +93,7 @@ std::vector<sim::Pose2> poses_of(const sim::RunResult& result) {
 // Fig. 7 / 9: the world with one controller's left and right wheel traces.
 std::string wheel_trace_map(const PreparedRun& prepared, const ControllerRun& run) {
   const report::WheelTraces wheels =
-      report::wheel_traces(poses_of(run.result), prepared.vehicle.track, prepared.vehicle.axle_offset);
+      report::wheel_traces(poses_of(run.result), prepared.vehicle().track, prepared.vehicle().axle_offset);
   const std::string colour = colour_of(run.name);
   std::vector<report::MapTrace> traces{{"left wheel", colour, wheels.left, 1.3, false},
                                        {"right wheel", colour, wheels.right, 1.3, true}};
@@ -104,7 +105,7 @@ std::string wheel_trace_map(const PreparedRun& prepared, const ControllerRun& ru
                   " at " + report::format_number(run.result.metrics.sim_time_s, 1) + " s";
   options.max_width_px = 620;
   options.max_height_px = 520;
-  options.footprint = sim::footprint_of(prepared.vehicle);
+  options.footprint = sim::footprint_of(prepared.vehicle());
   return report::map_svg(run.scenario, traces, options, markers);
 }
 
@@ -179,7 +180,7 @@ std::string report_html(const CompareOptions& o, const PreparedRun& prepared,
   std::vector<std::pair<std::string, std::string>> facts{
       {"scenario", o.scenario},
       {"description", s.description},
-      {"rulebase", prepared.rulebase.path},
+      {"rulebase", prepared.rulebase().path},
       {"engine", std::string(sim::name_of(s.engine))},
       {"floor mu", report::format_number(s.ground.mu, 2) + (o.overrides.mu ? " (--mu)" : "")},
       {"vehicle", s.vehicle.empty() ? "built-in Table A1" : s.vehicle},
@@ -207,7 +208,6 @@ std::string report_html(const CompareOptions& o, const PreparedRun& prepared,
 }
 
 int run_compare(const CompareOptions& o) {
-  check_overrides(o.overrides);
   const std::optional<PreparedRun> prepared = prepare_run(o.scenario, o.overrides, std::cerr);
   if (!prepared) return kFailure;
 
@@ -269,13 +269,13 @@ const CommandRegistration registration{Command{
       auto o = std::make_shared<CompareOptions>();
       sub.add_option("scenario", o->scenario, "Scenario file (JSON, docs/scenario-format.md)")->required();
       sub.add_option("--mu", o->overrides.mu,
-                     "Floor friction: the floor gets M and every zone's mu is scaled by M / the floor's mu");
+                     "Floor friction in " + mu_range_text() +
+                         ": the floor gets M and every zone's mu is scaled by M / the floor's mu");
       sub.add_option("--rulebase", o->overrides.rulebase, "Rulebase file (default: the scenario's)");
       sub.add_option("--engine", o->overrides.engine,
                      "Fuzzy engine: native or fuzzylite (default: the scenario's)");
-      sub.add_option("--integrator", o->overrides.integrator,
-                     "Physics integrator: vehicle, rk4 or semi-implicit-euler (default: the scenario's)");
-      sub.add_option("--out", o->out, "Output directory: comparison.json, report.html, kinematic/, dynamic/")
+      sub.add_option("--integrator", o->overrides.integrator, integrator_help() + " (default: the scenario's)");
+      add_output_option(sub, o->out, "Output directory: comparison.json, report.html, kinematic/, dynamic/")
           ->required();
       sub.add_flag("--json", o->json, "Print comparison.json to stdout instead of the table");
       return [o] { return run_compare(*o); };

@@ -12,12 +12,12 @@
 #include <memory>
 #include <stdexcept>
 
+#include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "dsl/diagnostic.hpp"
 #include "fuzzy_engine/engine.hpp"
 #include "sim/output.hpp"
 #include "sim/run_output.hpp"
-#include "vehicle/params_json.hpp"
 
 namespace fuzzynav::app {
 
@@ -41,9 +41,9 @@ sim::RunSetup PreparedRun::setup(const sim::Scenario* with) const {
   sim::RunSetup s;
   s.scenario = with != nullptr ? with : &scenario;
   s.world = world.get();
-  s.vehicle = &vehicle;
-  s.navigator = navigator.get();
-  s.binding = binding;
+  s.vehicle = &loaded.vehicle;
+  s.navigator = loaded.navigator.get();
+  s.binding = loaded.binding;
   return s;
 }
 
@@ -54,20 +54,9 @@ void check_overrides(const RunOverrides& o) {
                      [&](const auto& entry) { return entry.first == o.controller; }))
       throw UsageError{"--controller must be one of kinematic, dynamic; got '" + o.controller + "'"};
   }
-  if (!o.engine.empty()) {
-    const auto names = sim::engine_names();
-    if (std::none_of(names.begin(), names.end(), [&](const auto& entry) { return entry.first == o.engine; }))
-      throw UsageError{"--engine must be one of native, fuzzylite; got '" + o.engine + "'"};
-  }
-  if (!o.integrator.empty()) {
-    const auto names = sim::integrator_names();
-    if (std::none_of(names.begin(), names.end(),
-                     [&](const auto& entry) { return entry.first == o.integrator; }))
-      throw UsageError{"--integrator must be one of vehicle, rk4, semi-implicit-euler; got '" + o.integrator +
-                       "'"};
-  }
-  if (o.mu && !(std::isfinite(*o.mu) && *o.mu > 0.0 && *o.mu <= 2.0))
-    throw UsageError{"--mu must be a friction coefficient in (0, 2], got " + format_number(*o.mu, "%g")};
+  if (!o.engine.empty()) check_engine(o.engine);
+  if (!o.integrator.empty()) check_integrator(o.integrator);
+  if (o.mu) check_mu(*o.mu);
 }
 
 std::optional<sim::Scenario> load_resolved_scenario(const std::string& path, const RunOverrides& o,
@@ -94,40 +83,13 @@ std::optional<PreparedRun> prepare_run(const std::string& scenario_path, const R
   if (!scenario) return std::nullopt;
   PreparedRun p;
   p.scenario = std::move(*scenario);
-
-  if (p.scenario.vehicle.empty()) {
-    p.vehicle = vehicle::table_a1();
-  } else {
-    const vehicle::ParamsLoad load = vehicle::load_params_file(p.scenario.vehicle);
-    err << dsl::format(load.diagnostics);
-    if (!load.ok()) return std::nullopt;
-    p.vehicle = *load.params;
-  }
-  p.vehicle.time_step = p.scenario.timing.physics_step;
-
-  if (p.scenario.rulebase.empty()) {
-    err << scenario_path << ": error: the scenario names no rulebase; give one with --rulebase FILE\n";
-    return std::nullopt;
-  }
-  std::optional<LoadedRulebase> rulebase = load_rulebase_or_report(p.scenario.rulebase, err);
-  if (!rulebase) return std::nullopt;
-  p.rulebase = std::move(*rulebase);
-  const sim::NavigatorBindingResult bound = sim::bind_navigator(*p.rulebase.model);
-  if (!bound.binding) {
-    err << p.rulebase.path << ": error: " << bound.error << "\n";
-    return std::nullopt;
-  }
-  p.binding = *bound.binding;
-  const std::string backend(sim::name_of(p.scenario.engine));
-  try {
-    p.navigator = fuzzy::make_evaluator(
-        backend, *p.rulebase.model,
-        p.rulebase.format == "fll" ? std::string_view(p.rulebase.text) : std::string_view());
-  } catch (const std::exception& e) {
-    err << p.rulebase.path << ": error: the " << backend
-        << " engine cannot evaluate this rulebase: " << e.what() << "\n";
-    return std::nullopt;
-  }
+  std::optional<LoadedNavigator> loaded =
+      load_navigator({scenario_path, "scenario", p.scenario.vehicle, p.scenario.rulebase,
+                      std::string(sim::name_of(p.scenario.engine))},
+                     err);
+  if (!loaded) return std::nullopt;
+  p.loaded = std::move(*loaded);
+  p.loaded.vehicle.time_step = p.scenario.timing.physics_step;
   p.world = std::make_unique<sim::World>(p.scenario);
   p.regions = sim::regions_from_metadata(p.scenario);
   return p;
@@ -163,7 +125,6 @@ int run_command(const RunCommandOptions& o) {
     return kSuccess;
   }
   if (o.out.empty()) throw UsageError{"--out DIR is required (or --dump-scenario)"};
-  check_overrides(o.overrides);
   const std::optional<PreparedRun> prepared = prepare_run(o.scenario, o.overrides, std::cerr);
   if (!prepared) return kFailure;
 
@@ -200,15 +161,13 @@ const CommandRegistration registration{Command{
                      "kinematic or dynamic (default: the scenario's)");
       sub.add_option("--rulebase", o->overrides.rulebase, "Rulebase file (default: the scenario's)");
       sub.add_option("--mu", o->overrides.mu,
-                     "Floor friction: the floor gets M and every zone's mu is scaled by M / the floor's mu");
+                     "Floor friction in " + mu_range_text() +
+                         ": the floor gets M and every zone's mu is scaled by M / the floor's mu");
       sub.add_option(
           "--engine", o->overrides.engine,
           "Fuzzy engine: " + join_names(fuzzy::evaluator_backends()) + " (default: the scenario's)");
-      sub.add_option(
-          "--integrator", o->overrides.integrator,
-          "Physics integrator: vehicle (the vehicle file's), rk4 or semi-implicit-euler (default: the "
-          "scenario's)");
-      sub.add_option("--out", o->out, "Output directory: metrics.json, trace.csv, scenario.json");
+      sub.add_option("--integrator", o->overrides.integrator, integrator_help() + " (default: the scenario's)");
+      add_output_option(sub, o->out, "Output directory: metrics.json, trace.csv, scenario.json");
       sub.add_flag("--dump-scenario", o->dump_scenario,
                    "Print the resolved scenario (every default filled in, overrides applied) and exit");
       sub.add_flag("--require-goal", o->require_goal,

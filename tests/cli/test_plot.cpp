@@ -114,7 +114,7 @@ std::string chromium_dom(const std::string& file, const TempDir& dir) {
 TEST_CASE("plot mf: every term of every variable, one panel each, as well-formed SVG", "[cli][plot]") {
   const TempDir dir("mf");
   const std::string svg = dir.file("mf.svg");
-  const auto r = run_fuzzynav({"plot", "mf", "rulebases/rodic_mester.fll", "-o", svg});
+  const auto r = run_fuzzynav({"plot", "mf", "tests/cli/data/rodic_mester_frozen.fll", "-o", svg});
   INFO(r.err);
   CHECK(r.exit_code == 0);
   CHECK(r.out == svg + ": membership functions of 8 variables\n");
@@ -136,7 +136,7 @@ TEST_CASE("plot mf: every term of every variable, one panel each, as well-formed
 TEST_CASE("plot mf: named variables only, and the curves peak where the terms do", "[cli][plot]") {
   const TempDir dir("mf_course");
   const std::string svg = dir.file("course.svg");
-  const auto r = run_fuzzynav({"plot", "mf", "rulebases/rodic_mester.fll", "course", "-o", svg});
+  const auto r = run_fuzzynav({"plot", "mf", "tests/cli/data/rodic_mester_frozen.fll", "course", "-o", svg});
   CHECK(r.exit_code == 0);
   const XmlCheck xml = check_xml(read(svg));
   REQUIRE(xml.ok);
@@ -152,7 +152,7 @@ TEST_CASE("plot mf: named variables only, and the curves peak where the terms do
   CHECK_FALSE(has_text(xml, "motion (input)"));
 
   const auto two =
-      run_fuzzynav({"plot", "mf", "rulebases/rodic_mester.json", "proximityFwd", "yawrate", "-o", svg});
+      run_fuzzynav({"plot", "mf", "tests/cli/data/rodic_mester_frozen.json", "proximityFwd", "yawrate", "-o", svg});
   CHECK(two.exit_code == 0);
   const XmlCheck both = check_xml(read(svg));
   REQUIRE(both.ok);
@@ -164,7 +164,7 @@ TEST_CASE("plot surface: a colour map with contours, a colour bar and the held i
   const TempDir dir("surface");
   const std::string svg = dir.file("surface.svg");
   const auto r =
-      run_fuzzynav({"plot", "surface", "rulebases/rodic_mester.fll", "course", "proximityRgt", "yawrate",
+      run_fuzzynav({"plot", "surface", "tests/cli/data/rodic_mester_frozen.fll", "course", "proximityRgt", "yawrate",
                     "--fix", "proximityFwd=3", "--fix", "motion=1", "--grid", "21", "-o", svg});
   INFO(r.err);
   CHECK(r.exit_code == 0);
@@ -182,11 +182,12 @@ TEST_CASE("plot surface: a colour map with contours, a colour bar and the held i
   CHECK(r.out.find("(21 x 21 points; ") != std::string::npos);
 }
 
-TEST_CASE("plot: unknown names exit 1 with a did-you-mean and write nothing", "[cli][plot]") {
+TEST_CASE("plot: unknown names exit 1 with a did-you-mean, usage errors exit 2, and nothing is written",
+          "[cli][plot]") {
   const TempDir dir("errors");
   const std::string svg = dir.file("out.svg");
   std::ofstream(svg) << "previous";
-  const std::string rb = "rulebases/rodic_mester.fll";
+  const std::string rb = "tests/cli/data/rodic_mester_frozen.fll";
   struct Bad {
     std::vector<std::string> args;
     std::string message;
@@ -197,13 +198,8 @@ TEST_CASE("plot: unknown names exit 1 with a did-you-mean and write nothing", "[
        "unknown input 'proximtyRgt'; did you mean 'proximityRgt'?"},
       {{"plot", "surface", rb, "course", "proximityRgt", "yawrat", "-o", svg},
        "unknown output 'yawrat'; did you mean 'yawrate'?"},
-      {{"plot", "surface", rb, "course", "course", "yawrate", "-o", svg}, "IN1 and IN2 are the same input"},
       {{"plot", "surface", rb, "course", "proximityRgt", "yawrate", "--fix", "moton=1", "-o", svg},
        "unknown input 'moton'; did you mean 'motion'?"},
-      {{"plot", "surface", rb, "course", "proximityRgt", "yawrate", "--fix", "course=1", "-o", svg},
-       "--fix course: 'course' is an axis of the surface"},
-      {{"plot", "surface", rb, "course", "proximityRgt", "yawrate", "--fix", "motion=fast", "-o", svg},
-       "--fix motion: 'fast' is not a number"},
   };
   for (const Bad& b : bad) {
     const auto r = run_fuzzynav(b.args);
@@ -211,6 +207,27 @@ TEST_CASE("plot: unknown names exit 1 with a did-you-mean and write nothing", "[
     CHECK(r.exit_code == 1);
     CHECK(r.err.rfind("fuzzynav plot: error: " + b.message, 0) == 0);
     CHECK(read(svg) == "previous");  // the existing file is untouched
+  }
+  // What the command line gets wrong by itself is a usage error (exit 2), as in every command;
+  // the names above depend on the rulebase (exit 1).
+  const std::vector<Bad> usage = {
+      {{"plot", "surface", rb, "course", "course", "yawrate", "-o", svg}, "IN1 and IN2 are the same input"},
+      {{"plot", "surface", rb, "course", "proximityRgt", "yawrate", "--fix", "course=1", "-o", svg},
+       "--fix course: 'course' is an axis of the surface"},
+      {{"plot", "surface", rb, "course", "proximityRgt", "yawrate", "--fix", "motion=fast", "-o", svg},
+       "--fix motion: 'fast' is not a number"},
+      {{"plot", "surface", rb, "course", "proximityRgt", "yawrate", "--fix", "motion=1", "--fix", "motion=2",
+        "-o", svg},
+       "--fix motion is given twice"},
+      {{"plot", "surface", rb, "course", "proximityRgt", "yawrate", "--grid", "-5", "-o", svg}, ""},
+  };
+  for (const Bad& b : usage) {
+    const auto r = run_fuzzynav(b.args);
+    INFO(b.message << "\n" << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.rfind("fuzzynav plot surface: error: " + b.message, 0) == 0);
+    CHECK(r.err.find("see fuzzynav plot surface --help") != std::string::npos);
+    CHECK(read(svg) == "previous");
   }
   CHECK(run_fuzzynav({"plot", "mf", rb, "-o", dir.file("no/such/dir/out.svg")}).exit_code == 1);
   CHECK(
@@ -226,8 +243,8 @@ TEST_CASE("plot: the SVGs open in Chromium (when it is installed)", "[cli][plot]
   const TempDir dir("chromium");
   const std::string mf = dir.file("mf.svg");
   const std::string surface = dir.file("surface.svg");
-  REQUIRE(run_fuzzynav({"plot", "mf", "rulebases/rodic_mester.fll", "-o", mf}).exit_code == 0);
-  REQUIRE(run_fuzzynav({"plot", "surface", "rulebases/rodic_mester.fll", "proximityFwd", "motion", "speed",
+  REQUIRE(run_fuzzynav({"plot", "mf", "tests/cli/data/rodic_mester_frozen.fll", "-o", mf}).exit_code == 0);
+  REQUIRE(run_fuzzynav({"plot", "surface", "tests/cli/data/rodic_mester_frozen.fll", "proximityFwd", "motion", "speed",
                         "-o", surface})
               .exit_code == 0);
   for (const std::string& file : {mf, surface}) {
