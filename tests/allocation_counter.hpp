@@ -36,6 +36,11 @@ inline void* allocate_aligned(std::size_t size, std::align_val_t align) {
   throw std::bad_alloc();
 }
 
+// Out of line on purpose: when g++ inlines both a replaced operator new and a delete that calls
+// free() directly, -Wmismatched-new-delete (an error with -Werror) reports the pair, though
+// malloc/aligned_alloc memory is exactly what free() releases.
+[[gnu::noinline]] inline void release(void* p) noexcept { std::free(p); }
+
 template <typename Allocate>
 void* no_throw(Allocate&& allocate) noexcept {
   try {
@@ -84,16 +89,16 @@ void* operator new[](std::size_t size, std::align_val_t align, const std::nothro
   return fuzzynav::test::allocation_counter_detail::no_throw(
       [&] { return fuzzynav::test::allocation_counter_detail::allocate_aligned(size, align); });
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete(void* p) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
+void operator delete[](void* p) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
+void operator delete(void* p, std::size_t) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
+void operator delete[](void* p, std::size_t) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
+void operator delete(void* p, std::align_val_t) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
 // NOLINTEND
