@@ -92,13 +92,31 @@ void* operator new[](std::size_t size, std::align_val_t align, const std::nothro
 void operator delete(void* p) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
 void operator delete[](void* p) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
 void operator delete(void* p, std::size_t) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
-void operator delete[](void* p, std::size_t) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
-void operator delete(void* p, std::align_val_t) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { fuzzynav::test::allocation_counter_detail::release(p); }
+void operator delete[](void* p, std::size_t) noexcept {
+  fuzzynav::test::allocation_counter_detail::release(p);
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept {
+  fuzzynav::test::allocation_counter_detail::release(p);
+}
+void operator delete[](void* p, const std::nothrow_t&) noexcept {
+  fuzzynav::test::allocation_counter_detail::release(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  fuzzynav::test::allocation_counter_detail::release(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+  fuzzynav::test::allocation_counter_detail::release(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  fuzzynav::test::allocation_counter_detail::release(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  fuzzynav::test::allocation_counter_detail::release(p);
+}
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept {
+  fuzzynav::test::allocation_counter_detail::release(p);
+}
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
+  fuzzynav::test::allocation_counter_detail::release(p);
+}
 // NOLINTEND
