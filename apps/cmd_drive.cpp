@@ -1,5 +1,9 @@
 // fuzzynav drive: run the vehicle model from rest, open loop (constant wheel speeds) or closed
 // loop (a controller tracking a constant speed and yaw rate), and write DIR/trace.csv.
+//
+// A numeric fault (a non-finite state, input or tire force) ends the drive as it ends a run
+// (sim/run.hpp, "diverged"): the trace holds the rows up to the last finite state, the error
+// line names the time and the variable in sim's words, and the exit status is 1.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -19,6 +23,7 @@
 #include "dsl/diagnostic.hpp"
 #include "report/plot.hpp"
 #include "sim/output.hpp"
+#include "sim/run.hpp"
 #include "vehicle/model.hpp"
 #include "vehicle/params_json.hpp"
 
@@ -80,7 +85,12 @@ struct Run {
     double speed_ref, yaw_rate_ref, mu_estimate;
   };
   std::vector<Row> rows;
-  vehicle::State final_state;
+  vehicle::State final_state;  // the last finite state
+  double final_time = 0.0;     // s, the time of final_state
+  // Set when a step (or the model's forces at a trace row) was not finite: the drive stopped
+  // at diverged_time_s with final_state the state there (finite).
+  std::optional<double> diverged_time_s;
+  std::string diverged_variable;  // sim::non_finite_variable's name, e.g. "u", "input.omega_right"
   long steps = 0;
   long controller_faults = 0;
   double wall_seconds = 0.0;
@@ -108,8 +118,14 @@ Run simulate(const vehicle::Params& params, const vehicle::Ground& ground, doubl
       input = controller->update(control::measure(state, t, ground.mu), reference, since);
       last_control_time = t;
     }
+    run.final_time = t;
     if (t >= next_row - 1e-9 * dt) {
       const vehicle::Outputs o = vehicle::evaluate(params, state, input, ground);
+      if (!sim::outputs_finite(o)) {
+        run.diverged_time_s = t;
+        run.diverged_variable = sim::non_finite_outputs_variable(params, state, input, ground, dt);
+        break;
+      }
       const auto& right = o.wheels[vehicle::kRight];
       const auto& left = o.wheels[vehicle::kLeft];
       run.rows.push_back({t,
@@ -135,9 +151,12 @@ Run simulate(const vehicle::Params& params, const vehicle::Ground& ground, doubl
       next_row += kRowInterval;
     }
     if (k == steps) break;
-    if (vehicle::step(params, state, input, ground, dt, integrator) != vehicle::StepStatus::ok)
-      throw std::runtime_error("the simulation diverged at t = " + number_text(t) +
-                               " s (non-finite state); try a smaller --dt or the other integrator");
+    // On a fault step() leaves `state` as it was: the last finite state.
+    if (vehicle::step(params, state, input, ground, dt, integrator) != vehicle::StepStatus::ok) {
+      run.diverged_time_s = t;
+      run.diverged_variable = sim::non_finite_variable(params, state, input, ground, dt);
+      break;
+    }
     ++run.steps;
   }
   run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -276,24 +295,42 @@ int run_drive(const DriveOptions& o) {
     auto dynamic = control::make_controller("dynamic", params, options);
     const Run k = simulate(params, ground, o.time, dt, integrator, wheels, kinematic.get(), reference);
     const Run d = simulate(params, ground, o.time, dt, integrator, wheels, dynamic.get(), reference);
+    // A controller whose run diverged is drawn up to its last finite state (the plot says so).
     sim::write_file_atomic(o.plot, response_plot(k, d, reference, ground.mu));
     plot_note = "; plot: " + o.plot;
+    for (const auto& [name, r] : {std::pair{"kinematic", &k}, std::pair{"dynamic", &d}})
+      if (r->diverged_time_s)
+        plot_note +=
+            " (" + std::string(name) + " diverged at t = " + number_text(*r->diverged_time_s) + " s)";
   }
   write_trace(trace, run, closed_loop);
 
   const vehicle::State& s = run.final_state;
+  const double driven = run.diverged_time_s ? run.final_time : o.time;  // s
   std::printf("drive: %s, %s, %g s at dt = %g s (%s): %ld steps in %.1f ms (real-time factor %.0f)\n",
-              o.vehicle.c_str(), closed_loop ? ("controller " + o.controller).c_str() : "open loop", o.time,
+              o.vehicle.c_str(), closed_loop ? ("controller " + o.controller).c_str() : "open loop", driven,
               dt, std::string(vehicle::name_of(integrator)).c_str(), run.steps, 1e3 * run.wall_seconds,
-              run.wall_seconds > 0.0 ? o.time / run.wall_seconds : 0.0);
+              run.wall_seconds > 0.0 ? driven / run.wall_seconds : 0.0);
+  // Before a divergence the state may be huge (1e300 m): %g keeps the line short.
   std::printf(
-      "final: x %.4f m, y %.4f m, yaw %.4f rad, speed %.6f m/s, lateral %.6f m/s, yaw rate %.6f rad/s, "
-      "wheels %.4f %.4f rad/s\n",
+      run.diverged_time_s
+          ? "last finite state: x %.6g m, y %.6g m, yaw %.6g rad, speed %.6g m/s, lateral %.6g m/s, "
+            "yaw rate %.6g rad/s, wheels %.6g %.6g rad/s\n"
+          : "final: x %.4f m, y %.4f m, yaw %.4f rad, speed %.6f m/s, lateral %.6f m/s, yaw rate %.6f "
+            "rad/s, wheels %.4f %.4f rad/s\n",
       s.x, s.y, s.yaw, s.u, s.v, s.r, s.omega_right, s.omega_left);
   if (closed_loop)
     std::printf("mu estimate %.4f (floor mu %g), controller numeric faults %ld\n", controller->mu_estimate(),
                 ground.mu, run.controller_faults);
   std::printf("trace: %s (%zu rows)%s\n", trace.c_str(), run.rows.size(), plot_note.c_str());
+  if (run.diverged_time_s) {
+    std::fflush(stdout);
+    std::cerr << "fuzzynav drive: error: the simulation diverged at t = " << number_text(*run.diverged_time_s)
+              << " s (non-finite " << run.diverged_variable << "); " << trace
+              << " ends at the last finite state (" << run.rows.size()
+              << " rows); try a smaller --dt or the other integrator\n";
+    return kFailure;
+  }
   return kSuccess;
 }
 
@@ -308,8 +345,9 @@ const CommandRegistration registration{Command{
       sub.add_option("--controller", o->controller, "Closed loop: kinematic or dynamic");
       sub.add_option("--ref", o->reference, "Closed loop: constant reference SPEED,YAWRATE (m/s, rad/s)");
       sub.add_option("--time", o->time, "Simulated time in s (default 10)");
-      sub.add_option("--mu", o->mu,
-                     "Floor friction coefficient in " + mu_range_text() + " (default: the vehicle's nominal 0.75)");
+      sub.add_option(
+          "--mu", o->mu,
+          "Floor friction coefficient in " + mu_range_text() + " (default: the vehicle's nominal 0.75)");
       sub.add_option("--slope", o->slope, "Floor inclination GX_DEG,GY_DEG along world X and Y (degrees)");
       sub.add_option("--dt", o->dt, "Physics step in s (default: the vehicle file's, 1 ms)");
       sub.add_option("--integrator", o->integrator, integrator_help() + " (default: vehicle)");

@@ -149,6 +149,8 @@ constexpr double kCollisionGap = 0.1;  // s
 // The stuck detector keeps at most this many positions (longer windows sample coarser).
 constexpr long kStuckSamples = 1000;
 
+}  // namespace
+
 // Which variable made a step non-finite: an input, else the first state variable whose
 // derivative, or whose value after one of RK4's stages (or Euler's step), is not finite.
 const char* non_finite_variable(const vehicle::Params& params, const vehicle::State& state,
@@ -177,15 +179,24 @@ const char* non_finite_variable(const vehicle::Params& params, const vehicle::St
   return "state";
 }
 
+const char* non_finite_outputs_variable(const vehicle::Params& params, const vehicle::State& state,
+                                        const vehicle::Input& input, const vehicle::Ground& ground,
+                                        double dt) {
+  const char* variable = non_finite_variable(params, state, input, ground, dt);
+  return std::string_view(variable) == "state" ? "tire forces" : variable;
+}
+
 // Whether the model's forces and accelerations at a state are all finite (what the trace and
 // the metrics read).
-bool finite(const vehicle::Outputs& o) {
+bool outputs_finite(const vehicle::Outputs& o) {
   for (const auto& w : o.wheels)
     if (!std::isfinite(w.slip_ratio) || !std::isfinite(w.slip_angle) || !std::isfinite(w.fx) ||
         !std::isfinite(w.fy) || !std::isfinite(w.fz) || !std::isfinite(w.motor_torque))
       return false;
   return std::isfinite(o.u_dot) && std::isfinite(o.v_dot) && std::isfinite(o.r_dot);
 }
+
+namespace {
 
 bool inside(const Bounds& box, Vec2 p) {
   return p.x >= box.min.x && p.x <= box.max.x && p.y >= box.min.y && p.y <= box.max.y;
@@ -454,11 +465,10 @@ struct Simulation::Impl {
       const bool tracing = navigation_step && options.record_trace && navigation_count % trace_every == 0;
       if (control_step || tracing) {
         outputs = vehicle::evaluate(params, state, input, *ground);
-        if (!finite(outputs)) {
+        if (!outputs_finite(outputs)) {
           end = EndReason::Diverged;
           m.diverged_time_s = t;
-          const char* variable = non_finite_variable(params, state, input, *ground, dt);
-          m.diverged_variable = std::string_view(variable) == "state" ? "tire forces" : variable;
+          m.diverged_variable = non_finite_outputs_variable(params, state, input, *ground, dt);
           break;
         }
       }
@@ -555,7 +565,7 @@ struct Simulation::Impl {
     if (options.record_trace && end != EndReason::Diverged &&
         (result.trace.empty() || result.trace.back().t < end_time)) {
       outputs = vehicle::evaluate(params, state, input, *ground);
-      if (finite(outputs)) record_row(k);
+      if (outputs_finite(outputs)) record_row(k);
     }
 
     m.end_reason = end;

@@ -83,6 +83,22 @@ struct Region {
 std::vector<Region> regions_from_metadata(const Scenario& scenario);
 
 // ---------------------------------------------------------------------------------------------
+// Numeric faults (a run's "diverged" end; `fuzzynav drive` names them the same way)
+
+// Which variable made a vehicle step non-finite: "input.omega_right", "input.omega_left",
+// "ground", else the first state variable ("x", "y", "yaw", "u", "v", "r", "omega_right",
+// "omega_left", "caster_front", "caster_rear") whose value, derivative, or value after one of
+// RK4's stages (or Euler's step) is not finite; "state" when the step itself overflowed.
+const char* non_finite_variable(const vehicle::Params& params, const vehicle::State& state,
+                                const vehicle::Input& input, const vehicle::Ground& ground, double dt);
+// The same for a non-finite vehicle::evaluate() at a finite state: "tire forces" instead of "state".
+const char* non_finite_outputs_variable(const vehicle::Params& params, const vehicle::State& state,
+                                        const vehicle::Input& input, const vehicle::Ground& ground,
+                                        double dt);
+// Whether the model's forces and accelerations at a state are all finite (what traces read).
+bool outputs_finite(const vehicle::Outputs& outputs);
+
+// ---------------------------------------------------------------------------------------------
 // Results
 
 enum class EndReason { GoalReached, TimeLimit, Stuck, Diverged };

@@ -1,8 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -142,31 +144,114 @@ TEST_CASE("drive: a vehicle file with zero mass is rejected with its JSON path",
 
 TEST_CASE("drive --true-mu hands the floor's mu to the controller (ablation)", "[cli][drive]") {
   const auto dir = fresh_directory("true_mu");
-  const auto r = run_fuzzynav({"drive", kVehicle, "--controller", "dynamic", "--ref", "1,0", "--time", "1", "--mu",
-                               "0.3", "--true-mu", "--out", dir.string()});
+  const auto r = run_fuzzynav({"drive", kVehicle, "--controller", "dynamic", "--ref", "1,0", "--time", "1",
+                               "--mu", "0.3", "--true-mu", "--out", dir.string()});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const Csv csv = read_csv(dir / "trace.csv");
   CHECK(csv.rows.back()[csv.column("mu_estimate")] == 0.3);
-  CHECK(run_fuzzynav({"drive", kVehicle, "--wheels", "1,1", "--true-mu", "--out", dir.string()}).exit_code == 2);
+  CHECK(run_fuzzynav({"drive", kVehicle, "--wheels", "1,1", "--true-mu", "--out", dir.string()}).exit_code ==
+        2);
 }
 
-TEST_CASE("drive: --integrator takes vehicle (the file's own), rk4 and semi-implicit-euler, and -o and --output "
-          "alias --out",
-          "[cli][drive]") {
+TEST_CASE(
+    "drive: --integrator takes vehicle (the file's own), rk4 and semi-implicit-euler, and -o and --output "
+    "alias --out",
+    "[cli][drive]") {
   const auto dir = fresh_directory("integrators");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"vehicle", "-o"}, {"rk4", "--output"}, {"semi-implicit-euler", "--out"}};
   for (const auto& [integrator, flag] : cases) {
     const auto out = dir / integrator;
-    const auto r = run_fuzzynav(
-        {"drive", kVehicle, "--wheels", "5,5", "--time", "0.1", "--mu", "2", "--integrator", integrator, flag,
-         out.string()});
+    const auto r = run_fuzzynav({"drive", kVehicle, "--wheels", "5,5", "--time", "0.1", "--mu", "2",
+                                 "--integrator", integrator, flag, out.string()});
     INFO(integrator << ": " << r.err);
     CHECK(r.exit_code == 0);
     CHECK(std::filesystem::exists(out / "trace.csv"));
     // The run's line names the integrator used; "vehicle" is robulab10.json's semi-implicit-euler.
     CHECK(r.out.find(integrator == "vehicle" ? "(semi-implicit-euler)" : "(" + integrator + ")") !=
           std::string::npos);
+  }
+}
+
+// A vehicle the reader accepts (every value positive) whose integration blows up: a 1 mg robot
+// (the idea of tests/cli/test_bad_input.cpp's diverging run). drive must end as run does on a
+// numeric fault: stop there, write the trace up to the last finite state, name the time and the
+// variable on one line, exit 1, and write no NaN or infinity anywhere.
+TEST_CASE("drive: a vehicle that diverges stops at the divergence with a finite trace and exit 1",
+          "[cli][drive]") {
+  const auto dir = fresh_directory("diverge");
+  std::filesystem::create_directories(dir);
+  std::ifstream in(fuzzynav::test::source_dir() + "/" + kVehicle);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string content = text.str();
+  const std::string from = "\"mass\": {\"value\": 20,";
+  REQUIRE(content.find(from) != std::string::npos);
+  content.replace(content.find(from), from.size(), "\"mass\": {\"value\": 1e-6,");
+  const auto vehicle = dir / "one_milligram.json";
+  std::ofstream(vehicle) << content;
+  // sim::non_finite_variable's names (sim/run.hpp).
+  const std::vector<std::string> variables = {"x",
+                                              "y",
+                                              "yaw",
+                                              "u",
+                                              "v",
+                                              "r",
+                                              "omega_right",
+                                              "omega_left",
+                                              "caster_front",
+                                              "caster_rear",
+                                              "input.omega_right",
+                                              "input.omega_left",
+                                              "ground",
+                                              "state",
+                                              "tire forces"};
+  const std::vector<std::vector<std::string>> modes = {
+      {"--wheels", "20,20"},
+      {"--controller", "kinematic", "--ref", "1,0.5", "--plot", (dir / "plot.svg").string()}};
+  for (const auto& mode : modes) {
+    const auto out = dir / mode[1];
+    std::vector<std::string> args = {"drive", vehicle.string(), "--time", "2", "--out", out.string()};
+    args.insert(args.end(), mode.begin(), mode.end());
+    const auto r = run_fuzzynav(args);
+    INFO(mode[1] << ": " << r.out << r.err);
+    CHECK(r.signal == 0);
+    CHECK(r.exit_code == 1);
+    // One line on stderr naming the time and the variable.
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    const std::string lead = "diverged at t = ";
+    const std::size_t at = r.err.find(lead);
+    REQUIRE(at != std::string::npos);
+    const double diverged_time = std::stod(r.err.substr(at + lead.size()));
+    CHECK(diverged_time >= 0.0);
+    CHECK(diverged_time < 2.0);  // it did stop early
+    const std::size_t named = r.err.find("(non-finite ");
+    REQUIRE(named != std::string::npos);
+    const std::size_t name_start = named + std::string("(non-finite ").size();
+    const std::string variable = r.err.substr(name_start, r.err.find(')', name_start) - name_start);
+    CHECK(std::find(variables.begin(), variables.end(), variable) != variables.end());
+
+    const std::regex non_finite("nan|inf", std::regex::icase);
+    CHECK_FALSE(std::regex_search(r.out, non_finite));
+    REQUIRE(std::filesystem::exists(out / "trace.csv"));
+    std::ifstream trace_file(out / "trace.csv");
+    std::stringstream trace_text;
+    trace_text << trace_file.rdbuf();
+    CHECK_FALSE(std::regex_search(trace_text.str(), non_finite));
+    const Csv csv = read_csv(out / "trace.csv");
+    REQUIRE(!csv.rows.empty());
+    // Rows every 10 ms up to the last finite state: the last row is at most one row interval
+    // before the divergence (1e-9 s: the t column's %.3f rounding is exact at a 1 ms step).
+    const double last = csv.rows.back()[csv.column("t")];
+    CHECK(last <= diverged_time + 1e-9);
+    CHECK(last >= diverged_time - 0.01 - 1e-9);
+    if (mode[0] == "--controller") {
+      REQUIRE(std::filesystem::exists(dir / "plot.svg"));
+      std::ifstream plot_file(dir / "plot.svg");
+      std::stringstream plot_text;
+      plot_text << plot_file.rdbuf();
+      CHECK_FALSE(std::regex_search(plot_text.str(), non_finite));
+    }
   }
 }
