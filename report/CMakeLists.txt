@@ -1,3 +1,3 @@
 fuzzynav_add_module(report
-  SOURCES svg.cpp plot.cpp map.cpp html_report.cpp
+  SOURCES svg.cpp plot.cpp map.cpp html_report.cpp detail/number.cpp
   PUBLIC_DEPS fuzzynav::sim)

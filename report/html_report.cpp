@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
+#include "report/detail/number.hpp"
 #include "report/svg.hpp"
 
 namespace fuzzynav::report {
@@ -72,9 +72,7 @@ std::string format_text_table(const Table& table) {
 std::string format_number(double value, int decimals) {
   if (std::isnan(value)) return "-";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", std::clamp(decimals, 0, 12), value);
-  return buffer;
+  return detail::fixed_text(value, std::clamp(decimals, 0, 12));
 }
 
 namespace {

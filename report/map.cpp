@@ -2,17 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
+#include "report/detail/number.hpp"
 #include "report/svg.hpp"
 
 namespace fuzzynav::report {
 namespace {
 
+// Map coordinates and labels: `decimals` places, a non-finite value as 0 (a negative zero keeps
+// its sign, "-0.00", as it always has: valid SVG, and the maps stay byte-identical).
 std::string fixed(double value, int decimals = 2) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, std::isfinite(value) ? value : 0.0);
-  return buffer;
+  return detail::fixed_text(std::isfinite(value) ? value : 0.0, decimals);
 }
 
 // World metres -> SVG pixels (y flipped: north is up).

@@ -7,6 +7,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "report/detail/number.hpp"
+
 namespace fuzzynav::report {
 namespace {
 
@@ -213,12 +215,8 @@ Range nice_range(double min, double max, int target_count) {
 }
 
 std::string format_tick(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", std::clamp(decimals, 0, 15), value);
-  std::string out = buffer;
-  // "-0", "-0.00": a negative sign on a value that rounds to zero.
-  if (out.front() == '-' && out.find_first_not_of("-0.") == std::string::npos) out.erase(0, 1);
-  return out;
+  // "-0", "-0.00": no negative sign on a tick value that rounds to zero.
+  return detail::without_negative_zero(detail::fixed_text(value, decimals));
 }
 
 std::string Axis::title() const {

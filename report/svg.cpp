@@ -1,18 +1,14 @@
 #include "report/svg.hpp"
 
 #include <cmath>
-#include <cstdio>
+
+#include "report/detail/number.hpp"
 
 namespace fuzzynav::report {
 
 std::string svg_number(double value) {
   if (!std::isfinite(value)) return "0";
-  // snprintf's %g honours LC_NUMERIC; the program never calls setlocale, so it stays "C".
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  std::string out = buffer;
-  if (out == "-0") out = "0";
-  return out;
+  return detail::without_negative_zero(detail::significant_text(value, 6));
 }
 
 namespace {
