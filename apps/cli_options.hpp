@@ -6,8 +6,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
-
+#include <string_view>
 
 namespace fuzzynav::app {
 
@@ -35,5 +36,33 @@ CLI::Option* add_output_option(CLI::App& app, std::string& target, const std::st
 // unsigned value as 2^64 - 1 (strtoull wraps); this validator refuses a leading minus sign, so
 // `--seed -1` is a usage error (exit 2) in every command. Use: add_option(...)->check(whole_number()).
 CLI::Validator whole_number();
+
+// ---- Small helpers every command may use -------------------------------------------------------
+
+// A whole-string number: decimal or exponent notation, "nan", "inf", "-inf" (any case), an
+// optional leading '+'; nothing else (no spaces, no trailing text): std::nullopt.
+std::optional<double> parse_number(std::string_view text);
+
+// A number for messages and help texts: printf's "%g" (6 significant digits).
+std::string number_text(double value);
+
+// `path` made absolute against the working directory and lexically normalised; empty stays
+// empty, and a path the system cannot resolve is only normalised.
+std::string absolute_path(const std::string& path);
+
+// "a, b, c": names (strings, string_views, or the names of (name, value) pairs) for messages.
+template <typename Names>
+std::string join_names(const Names& names) {
+  std::string text;
+  for (const auto& name : names) {
+    std::string_view n;
+    if constexpr (requires { name.first; })
+      n = name.first;
+    else
+      n = name;
+    text += (text.empty() ? "" : ", ") + std::string(n);
+  }
+  return text;
+}
 
 }  // namespace fuzzynav::app

@@ -34,13 +34,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-std::string absolute_path(const std::string& path) {
-  if (path.empty()) return path;
-  std::error_code error;
-  const std::filesystem::path result = std::filesystem::absolute(path, error);
-  return (error ? std::filesystem::path(path) : result).lexically_normal().string();
-}
-
 std::string hex(std::uint64_t value) {
   char buffer[17];
   std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(value));
@@ -498,7 +491,8 @@ int run_bench(const BenchOptions& o) {
   const auto [shard, shard_count] = o.shard.empty() ? std::pair{1u, 1u} : parse_shard(o.shard);
   const unsigned jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
 
-  const std::unique_ptr<BenchInputs> inputs = load_bench_inputs(o.suite, o.rulebase, o.engine, std::cerr, o.integrator);
+  const std::unique_ptr<BenchInputs> inputs =
+      load_bench_inputs(o.suite, o.rulebase, o.engine, std::cerr, o.integrator);
   if (!inputs) return kFailure;
   std::vector<std::string> controllers = o.controllers.empty() ? inputs->suite.controllers : o.controllers;
   std::vector<double> mu = o.mu.empty() ? inputs->suite.mu : o.mu;
@@ -637,13 +631,16 @@ const CommandRegistration registration{Command{
           ->required();
       sub.add_option("--controllers", o->controllers, "Controllers, comma-separated (default: the suite's)")
           ->delimiter(',');
-      sub.add_option("--mu", o->mu,
-                     "Floor friction values in " + mu_range_text() + ", comma-separated (default: the suite's)")
+      sub.add_option(
+             "--mu", o->mu,
+             "Floor friction values in " + mu_range_text() + ", comma-separated (default: the suite's)")
           ->delimiter(',');
       sub.add_option("--rulebase", o->rulebase, "Rulebase file (default: the suite's)");
       sub.add_option("--engine", o->engine, "Fuzzy engine: native (default) or fuzzylite");
       sub.add_option("--integrator", o->integrator, integrator_help() + " (default: each world's)");
-      sub.add_option("--jobs", o->jobs, "Threads 1 to 1024 (default: all cores)")->check(whole_number())->check(CLI::Range(1u, 1024u));
+      sub.add_option("--jobs", o->jobs, "Threads 1 to 1024 (default: all cores)")
+          ->check(whole_number())
+          ->check(CLI::Range(1u, 1024u));
       sub.add_option("--shard", o->shard,
                      "Run shard K of N (1 <= K <= N): a stable 1/N of the runs, by a hash of each run");
       sub.add_flag("--resume", o->resume, "Continue DIR/runs.jsonl: skip the runs already in it");

@@ -72,12 +72,6 @@ void require(bool condition, const std::string& message) {
   if (!condition) throw UsageError{message};
 }
 
-std::string number_text(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", value);
-  return buffer;
-}
-
 struct Run {
   struct Row {
     double t, x, y, yaw, speed, lateral_speed, yaw_rate, omega_right, omega_left;

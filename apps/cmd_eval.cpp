@@ -71,16 +71,6 @@ std::string full_precision(double value) {
   return buffer;
 }
 
-// A whole-string number: decimal or exponent notation, "nan", "inf", "-inf" (any case).
-std::optional<double> parse_number(std::string_view text) {
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  if (text.empty()) return std::nullopt;
-  double value = 0.0;
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (result.ec != std::errc() || result.ptr != text.data() + text.size()) return std::nullopt;
-  return value;
-}
-
 std::string trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
@@ -329,8 +319,8 @@ int run_csv(const LoadedRulebase& rulebase, const EvalOptions& options) {
     throw InputError{options.csv + ": error: cannot read the file: it is a directory"};
   const auto size = std::filesystem::file_size(options.csv, fs_error);
   if (!fs_error && size > kMaxCsvBytes)
-    throw InputError{options.csv + ": error: the file is " + std::to_string(size) + " bytes, more than the limit of " +
-                     std::to_string(kMaxCsvBytes)};
+    throw InputError{options.csv + ": error: the file is " + std::to_string(size) +
+                     " bytes, more than the limit of " + std::to_string(kMaxCsvBytes)};
   std::ifstream in(options.csv, std::ios::binary);
   if (!in) throw InputError{options.csv + ": error: cannot open the file"};
   std::vector<std::string> lines;
@@ -341,8 +331,9 @@ int run_csv(const LoadedRulebase& rulebase, const EvalOptions& options) {
   bool blank = true;
   for (const std::string& line : lines) blank = blank && trim(line).empty();
   if (blank)
-    throw InputError{options.csv + ": error: " + (lines.empty() ? "empty file" : "file has only blank lines") +
-                     ": expected CSV rows (an optional header row naming the inputs, then one row per evaluation)"};
+    throw InputError{
+        options.csv + ": error: " + (lines.empty() ? "empty file" : "file has only blank lines") +
+        ": expected CSV rows (an optional header row naming the inputs, then one row per evaluation)"};
   auto evaluator =
       fuzzy::make_evaluator(options.backend, model, rulebase.format == "fll" ? rulebase.text : "");
 

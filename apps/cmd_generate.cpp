@@ -38,13 +38,6 @@ std::string flag_of(std::string_view name) {
   return flag;
 }
 
-std::string absolute(const std::string& path) {
-  if (path.empty()) return path;
-  std::error_code error;
-  const std::filesystem::path result = std::filesystem::absolute(path, error);
-  return (error ? std::filesystem::path(path) : result).lexically_normal().string();
-}
-
 int run_generate(const GenerateOptions& o) {
   const std::optional<sim::GeneratorKind> kind = sim::generator_kind(o.kind);
   if (!kind) throw UsageError{"KIND must be one of maze, barn, room; got '" + o.kind + "'"};
@@ -73,8 +66,8 @@ int run_generate(const GenerateOptions& o) {
     std::cerr << "fuzzynav generate: error: " << e.what() << "\n";
     return kFailure;
   }
-  world.scenario.rulebase = absolute(o.rulebase);
-  world.scenario.vehicle = absolute(o.vehicle);
+  world.scenario.rulebase = absolute_path(o.rulebase);
+  world.scenario.vehicle = absolute_path(o.vehicle);
 
   const bool to_stdout = o.out == "-";
   const std::filesystem::path out(o.out);
@@ -105,9 +98,8 @@ std::string settings_help() {
   for (const auto& [name, kind] : sim::generator_names()) {
     text += "  " + std::string(name) + ":";
     for (const sim::GeneratorSetting& s : sim::generator_settings(kind)) {
-      char value[64];
-      std::snprintf(value, sizeof value, "%g", s.default_value);
-      text += " " + flag_of(s.name) + " " + value + (s.unit.empty() ? "" : " " + std::string(s.unit)) + ";";
+      text += " " + flag_of(s.name) + " " + number_text(s.default_value) +
+              (s.unit.empty() ? "" : " " + std::string(s.unit)) + ";";
     }
     text += "\n";
   }

@@ -14,7 +14,6 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -76,24 +75,13 @@ std::vector<std::string> variable_names(const fuzzy::EngineModel& model, bool in
   std::string message = "unknown " + what + " '" + name + "'";
   const std::string suggestion = dsl::closest_name(name, known);
   if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
-  std::string list;
-  for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-  throw PlotError{message + " (" + what + "s: " + list + ")"};
+  throw PlotError{message + " (" + what + "s: " + join_names(known) + ")"};
 }
 
 std::optional<std::size_t> index_of(const auto& variables, const std::string& name) {
   for (std::size_t i = 0; i < variables.size(); ++i)
     if (variables[i].name == name) return i;
   return std::nullopt;
-}
-
-std::optional<double> parse_number(std::string_view text) {
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  if (text.empty()) return std::nullopt;
-  double value = 0.0;
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (result.ec != std::errc() || result.ptr != text.data() + text.size()) return std::nullopt;
-  return value;
 }
 
 void write(const std::string& path, const std::string& svg) {
@@ -216,9 +204,7 @@ int plot_surface(const fuzzy::EngineModel& model, const PlotOptions& options) {
                         "=VALUE"};
       inputs[i] = 0.5 * (v.minimum + v.maximum);
     }
-    char value[32];
-    std::snprintf(value, sizeof value, "%g", inputs[i]);
-    held += (held.empty() ? "" : ", ") + model.inputs[i].name + " = " + value;
+    held += (held.empty() ? "" : ", ") + model.inputs[i].name + " = " + number_text(inputs[i]);
   }
 
   const fuzzy::Engine engine = fuzzy::compile(model);

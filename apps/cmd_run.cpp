@@ -23,12 +23,6 @@ namespace fuzzynav::app {
 
 namespace {
 
-std::string join_names(auto names) {
-  std::string text;
-  for (std::string_view n : names) text += (text.empty() ? "" : ", ") + std::string(n);
-  return text;
-}
-
 std::string format_number(double value, const char* format) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, format, value);
@@ -166,7 +160,8 @@ const CommandRegistration registration{Command{
       sub.add_option(
           "--engine", o->overrides.engine,
           "Fuzzy engine: " + join_names(fuzzy::evaluator_backends()) + " (default: the scenario's)");
-      sub.add_option("--integrator", o->overrides.integrator, integrator_help() + " (default: the scenario's)");
+      sub.add_option("--integrator", o->overrides.integrator,
+                     integrator_help() + " (default: the scenario's)");
       add_output_option(sub, o->out, "Output directory: metrics.json, trace.csv, scenario.json");
       sub.add_flag("--dump-scenario", o->dump_scenario,
                    "Print the resolved scenario (every default filled in, overrides applied) and exit");
