@@ -27,7 +27,8 @@ include(GNUInstallDirs)
 include(cmake/FuzzynavDependencies.cmake)
 include(cmake/FuzzynavModule.cmake)
 
-# Modules, in their order of use (a module links only the ones before it).
+# Modules, in their order of use (a module links only the ones before it; docs/architecture.md).
+add_subdirectory(common)
 add_subdirectory(fuzzy_engine)
 add_subdirectory(dsl)
 add_subdirectory(vehicle)
@@ -38,7 +39,7 @@ add_subdirectory(report)
 add_library(fuzzynav INTERFACE)
 add_library(fuzzynav::fuzzynav ALIAS fuzzynav)
 target_link_libraries(fuzzynav INTERFACE
-  fuzzynav_dsl fuzzynav_fuzzy_engine fuzzynav_vehicle fuzzynav_control fuzzynav_sim fuzzynav_report)
+  fuzzynav_common fuzzynav_dsl fuzzynav_fuzzy_engine fuzzynav_vehicle fuzzynav_control fuzzynav_sim fuzzynav_report)
 set_target_properties(fuzzynav PROPERTIES EXPORT_NAME fuzzynav)
 install(TARGETS fuzzynav EXPORT fuzzynavTargets)
 

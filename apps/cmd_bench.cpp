@@ -19,6 +19,9 @@
 #include <thread>
 
 #include "apps/command.hpp"
+#include "common/detail/json.hpp"
+#include "common/limits.hpp"
+#include "common/text_file.hpp"
 #include "report/html_report.hpp"
 #include "report/map.hpp"
 #include "report/plot.hpp"
@@ -142,15 +145,24 @@ std::string manifest_json(const BenchManifest& m) {
 
 std::optional<BenchManifest> read_manifest(const std::filesystem::path& directory, std::string& error) {
   const std::filesystem::path file = directory / "bench.json";
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
+  // The diagnostic as one message for the caller to print (it adds the newline).
+  const auto report = [&](const common::Diagnostic& d) {
+    error = common::format(d);
+    while (!error.empty() && error.back() == '\n') error.pop_back();
+    return std::nullopt;
+  };
+  std::error_code exists_error;
+  if (!std::filesystem::exists(file, exists_error)) {
     error =
         file.string() + ": error: missing: " + directory.string() + " is not the output of fuzzynav bench";
     return std::nullopt;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
+  // The shared readers: the file size limit, then the JSON nesting limit before parsing.
+  const common::TextFile read = common::read_text_file(file, common::kMaxTextFileBytes, "bench manifest");
+  if (!read.ok()) return report(*read.error);
+  const auto parsed = common::detail::parse_json<nlohmann::json>(read.text, file.string());
+  if (!parsed.ok()) return report(*parsed.error);
+  const nlohmann::json& j = *parsed.document;
   BenchManifest m;
   try {
     if (!j.is_object()) throw std::runtime_error("not a JSON object");
@@ -164,7 +176,11 @@ std::optional<BenchManifest> read_manifest(const std::filesystem::path& director
     m.mu = j.at("mu").get<std::vector<double>>();
     if (!j.at("shard").is_null()) m.shard = j.at("shard").get<std::string>();
   } catch (const std::exception& e) {
-    error = file.string() + ": error: not a bench manifest (" + e.what() + ")";
+    // nlohmann's "[json.exception.out_of_range.403] " prefix is for programmers, not users.
+    std::string what = e.what();
+    if (const std::size_t bracket = what.find("] "); what.rfind("[json.exception", 0) == 0 && bracket != std::string::npos)
+      what = what.substr(bracket + 2);
+    error = file.string() + ": error: not a bench manifest (" + what + ")";
     return std::nullopt;
   }
   return m;

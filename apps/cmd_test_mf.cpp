@@ -26,6 +26,10 @@
 
 #include "apps/command.hpp"
 #include "apps/rulebase_loader.hpp"
+#include "common/detail/json.hpp"
+#include "common/json.hpp"
+#include "common/limits.hpp"
+#include "common/text_file.hpp"
 #include "dsl/diagnostic.hpp"
 #include "dsl/rulebase.hpp"
 #include "fuzzy_engine/coverage.hpp"
@@ -36,155 +40,6 @@ namespace fuzzynav::app {
 namespace {
 
 using nlohmann::json;
-
-// ---- where each JSON value starts ------------------------------------------------------------
-
-// The byte offset of every value of a (valid) JSON text, by JSON pointer ("/cases/3/expect").
-class JsonPositions {
- public:
-  explicit JsonPositions(std::string_view text) : text_(text) {
-    skip_space();
-    if (pos_ < text_.size()) value("");
-  }
-
-  std::size_t offset(const std::string& pointer) const {
-    const auto it = offsets_.find(pointer);
-    return it == offsets_.end() ? std::string::npos : it->second;
-  }
-
- private:
-  void skip_space() {
-    while (pos_ < text_.size() &&
-           (text_[pos_] == ' ' || text_[pos_] == '\t' || text_[pos_] == '\n' || text_[pos_] == '\r'))
-      ++pos_;
-  }
-
-  static void append_utf8(std::string& out, unsigned code) {
-    if (code < 0x80) {
-      out += static_cast<char>(code);
-    } else if (code < 0x800) {
-      out += static_cast<char>(0xC0 | (code >> 6));
-      out += static_cast<char>(0x80 | (code & 0x3F));
-    } else if (code < 0x10000) {
-      out += static_cast<char>(0xE0 | (code >> 12));
-      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (code & 0x3F));
-    } else {
-      out += static_cast<char>(0xF0 | (code >> 18));
-      out += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
-      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (code & 0x3F));
-    }
-  }
-
-  unsigned hex4() {
-    unsigned code = 0;
-    for (int k = 0; k < 4 && pos_ < text_.size(); ++k, ++pos_) {
-      const char c = text_[pos_];
-      code = code * 16 + static_cast<unsigned>(c <= '9' ? c - '0' : (c | 0x20) - 'a' + 10);
-    }
-    return code;
-  }
-
-  // A string at pos_ (on its opening quote), decoded; pos_ ends after the closing quote.
-  std::string string() {
-    std::string out;
-    ++pos_;
-    while (pos_ < text_.size() && text_[pos_] != '"') {
-      if (text_[pos_] != '\\') {
-        out += text_[pos_++];
-        continue;
-      }
-      ++pos_;
-      if (pos_ >= text_.size()) break;
-      const char e = text_[pos_++];
-      switch (e) {
-        case 'b':
-          out += '\b';
-          break;
-        case 'f':
-          out += '\f';
-          break;
-        case 'n':
-          out += '\n';
-          break;
-        case 'r':
-          out += '\r';
-          break;
-        case 't':
-          out += '\t';
-          break;
-        case 'u': {
-          unsigned code = hex4();
-          if (code >= 0xD800 && code < 0xDC00 && pos_ + 1 < text_.size() && text_[pos_] == '\\' &&
-              text_[pos_ + 1] == 'u') {
-            pos_ += 2;
-            code = 0x10000 + ((code - 0xD800) << 10) + (hex4() - 0xDC00);
-          }
-          append_utf8(out, code);
-          break;
-        }
-        default:
-          out += e;  // " \ /
-      }
-    }
-    ++pos_;
-    return out;
-  }
-
-  static std::string escape_token(const std::string& key) {
-    std::string out;
-    for (char c : key) {
-      if (c == '~')
-        out += "~0";
-      else if (c == '/')
-        out += "~1";
-      else
-        out += c;
-    }
-    return out;
-  }
-
-  void value(const std::string& pointer) {
-    offsets_[pointer] = pos_;
-    const char c = text_[pos_];
-    if (c == '{') {
-      ++pos_;
-      skip_space();
-      while (pos_ < text_.size() && text_[pos_] != '}') {
-        const std::string key = string();
-        skip_space();
-        ++pos_;  // ':'
-        skip_space();
-        value(pointer + "/" + escape_token(key));
-        skip_space();
-        if (pos_ < text_.size() && text_[pos_] == ',') ++pos_;
-        skip_space();
-      }
-      ++pos_;
-    } else if (c == '[') {
-      ++pos_;
-      skip_space();
-      for (std::size_t index = 0; pos_ < text_.size() && text_[pos_] != ']'; ++index) {
-        value(pointer + "/" + std::to_string(index));
-        skip_space();
-        if (pos_ < text_.size() && text_[pos_] == ',') ++pos_;
-        skip_space();
-      }
-      ++pos_;
-    } else if (c == '"') {
-      string();
-    } else {  // number, true, false, null
-      while (pos_ < text_.size() && text_[pos_] != ',' && text_[pos_] != '}' && text_[pos_] != ']' &&
-             text_[pos_] != ' ' && text_[pos_] != '\n' && text_[pos_] != '\r' && text_[pos_] != '\t')
-        ++pos_;
-    }
-  }
-
-  std::string_view text_;
-  std::size_t pos_ = 0;
-  std::map<std::string, std::size_t> offsets_;
-};
 
 // ---- conditions --------------------------------------------------------------------------------
 
@@ -412,9 +267,8 @@ class ExpectationReader {
     d.file = file_;
     d.json_path = pointer.empty() ? "/" : pointer;
     d.message = where + message;
-    const std::size_t offset = positions_.offset(pointer);
-    if (offset != std::string::npos) {
-      const dsl::SourcePosition at = dsl::position_of(text_, offset);
+    if (const auto offset = positions_.value_offset(pointer)) {
+      const dsl::SourcePosition at = dsl::position_of(text_, *offset);
       d.line = at.line;
       d.column = at.column;
       d.source_line = std::string(at.line_text);
@@ -709,7 +563,7 @@ class ExpectationReader {
   const fuzzy::EngineModel& model_;
   std::string file_;
   std::string text_;
-  JsonPositions positions_;
+  common::JsonIndex positions_;  // views text_
   Expectations result_;
 };
 
@@ -812,9 +666,8 @@ class CaseRunner {
 
   void fail(const Case& c, const Check& check, const std::string& what) {
     std::string location = file_;
-    const std::size_t offset = positions_.offset(check.pointer);
-    if (offset != std::string::npos) {
-      const dsl::SourcePosition at = dsl::position_of(text_, offset);
+    if (const auto offset = positions_.value_offset(check.pointer)) {
+      const dsl::SourcePosition at = dsl::position_of(text_, *offset);
       location += ":" + std::to_string(at.line) + ":" + std::to_string(at.column);
     }
     std::cerr << location << ": case " << c.number << " \"" << c.name << "\": " << what << "\n";
@@ -826,7 +679,7 @@ class CaseRunner {
   fuzzy::Trace trace_;
   std::string file_;
   const std::string& text_;
-  JsonPositions positions_;
+  common::JsonIndex positions_;  // views text_
 };
 
 struct TestMfOptions {
@@ -843,41 +696,21 @@ int run_test_mf(const TestMfOptions& options) {
     std::cerr << options.expectations << ": error: " << message << "\n";
     return kFailure;
   };
-  // Before reading: a directory opens (and reads as empty) on Linux, and a huge file would be
-  // read whole before the size check below (issue 10 limits).
-  std::error_code fs_error;
-  if (std::filesystem::is_directory(options.expectations, fs_error))
-    return file_error("cannot read the file: it is a directory");
-  if (const auto size = std::filesystem::file_size(options.expectations, fs_error);
-      !fs_error && size > dsl::kMaxFileBytes)
-    return file_error("the file is " + std::to_string(size) + " bytes, more than the limit of " +
-                      std::to_string(dsl::kMaxFileBytes));
-  std::ifstream in(options.expectations, std::ios::binary);
-  if (!in) return file_error("cannot open the file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  if (text.size() > dsl::kMaxFileBytes)
-    return file_error("the file is larger than " + std::to_string(dsl::kMaxFileBytes >> 20) + " MiB");
-  if (text.find('\0') != std::string::npos) return file_error("a binary file, not JSON");
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // e.byte: the 1-based position of the character that could not be read.
-    dsl::Diagnostic d;
-    d.file = options.expectations;
-    const std::size_t offset = e.byte > 0 ? std::min<std::size_t>(e.byte - 1, text.size()) : 0;
-    const dsl::SourcePosition at = dsl::position_of(text, offset);
-    d.line = at.line;
-    d.column = at.column;
-    d.source_line = std::string(at.line_text);
-    std::string message = e.what();
-    const auto colon = message.find(": ", message.find("parse error"));
-    d.message = "invalid JSON: " + (colon == std::string::npos ? message : message.substr(colon + 2));
-    std::cerr << dsl::format(d);
+  // The shared reader: refuses a missing file, a directory and more than 16 MiB (before and
+  // while reading), then JSON nested deeper than common::kMaxJsonDepth before parsing.
+  common::TextFile file = common::read_text_file(options.expectations, common::kMaxTextFileBytes, "file");
+  if (!file.ok()) {
+    std::cerr << dsl::format(*file.error);
     return kFailure;
   }
+  const std::string& text = file.text;
+  if (text.find('\0') != std::string::npos) return file_error("a binary file, not JSON");
+  auto parsed = common::detail::parse_json<json>(text, options.expectations);
+  if (!parsed.ok()) {
+    std::cerr << dsl::format(*parsed.error);
+    return kFailure;
+  }
+  const json& root = *parsed.document;
   Expectations expectations = ExpectationReader(model, options.expectations, text).read(root);
   if (!expectations.errors.empty()) {
     std::cerr << dsl::format(expectations.errors);

@@ -1,9 +1,9 @@
 # The rulebase language: X3 grammars (FLL structure, rule language; one per translation unit),
 # the compile pass to fuzzy::EngineModel, JSON and .fis mapping, writers. Internals live in
-# detail/ (not installed); the public API is rulebase.hpp and diagnostic.hpp.
+# detail/ (not installed); the public API is rulebase.hpp and diagnostic.hpp
+# (which forwards to common/diagnostic.hpp).
 fuzzynav_add_module(dsl
   SOURCES
-    diagnostic.cpp
     rulebase.cpp
     detail/compile.cpp
     detail/error_handler.cpp
@@ -23,5 +23,5 @@ fuzzynav_add_module(dsl
     detail/rule_format.cpp
     detail/source.cpp
     detail/spec.cpp
-  PUBLIC_DEPS fuzzynav::fuzzy_engine
+  PUBLIC_DEPS fuzzynav::fuzzy_engine fuzzynav::common
   PRIVATE_DEPS nlohmann_json::nlohmann_json Boost::headers)

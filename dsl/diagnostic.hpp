@@ -1,48 +1,23 @@
-// Diagnostics: what every reader reports about a file (rulebases, scenarios, CSV inputs).
+// Diagnostics moved to the shared base library (common/diagnostic.hpp, fuzzynav::common) so that
+// every module reports through the same type without depending on dsl. This header keeps the
+// dsl:: names: existing code and tests keep compiling unchanged.
 #pragma once
 
-#include <span>
-#include <string>
-#include <string_view>
-#include <vector>
+#include "common/diagnostic.hpp"
 
 namespace fuzzynav::dsl {
 
-enum class Severity { Error, Warning, Note };
+using common::Diagnostic;
+using common::Severity;
+using common::SourcePosition;
 
-struct Diagnostic {
-  std::string file;  // as given by the user
-  int line = 0;      // 1-based; 0 when the defect has no position (e.g. an empty file)
-  int column = 0;    // 1-based, in bytes; 0 when unknown
-  Severity severity = Severity::Error;
-  std::string message;      // names what was expected and what was found
-  std::string source_line;  // the offending line, for the caret display (may be empty)
-  std::string json_path;    // for JSON inputs: e.g. "/inputs/2/terms/0/parameters" (may be empty)
-};
-
-// "FILE:LINE:COL: error: MESSAGE" followed, when there is a source line, by that line and a
-// caret under the column. Lines longer than a screen are cut around the column.
-std::string format(const Diagnostic& diagnostic);
-std::string format(std::span<const Diagnostic> diagnostics);
-
-// The diagnostics as a JSON array of {file, line, column, severity, message[, json_path]}.
-std::string to_json(std::span<const Diagnostic> diagnostics);
-
-bool has_errors(std::span<const Diagnostic> diagnostics);
-
-std::string_view name_of(Severity severity);
-
-// The candidate closest to `name` by edit distance (case-insensitive), if it is close enough
-// to be a plausible misspelling; empty otherwise. Used for "did you mean 'NEAR'?".
-std::string closest_name(std::string_view name, std::span<const std::string> candidates);
-std::string closest_name(std::string_view name, std::span<const std::string_view> candidates);
-
-// The 1-based line and column of byte `offset` in `text`, and the text of that line.
-struct SourcePosition {
-  int line = 1;
-  int column = 1;
-  std::string_view line_text;
-};
-SourcePosition position_of(std::string_view text, std::size_t offset);
+using common::closest_name;
+using common::diagnostic_at;
+using common::file_error;
+using common::format;
+using common::has_errors;
+using common::name_of;
+using common::position_of;
+using common::to_json;
 
 }  // namespace fuzzynav::dsl

@@ -18,6 +18,9 @@
 #include <sstream>
 #include <thread>
 
+#include "common/detail/json.hpp"
+#include "common/limits.hpp"
+#include "common/text_file.hpp"
 #include "sim/output.hpp"
 #include "sim/run_output.hpp"
 
@@ -229,11 +232,14 @@ std::string run_record_line(const SuiteWorld& world, const BatchRun& run, const 
 }
 
 std::optional<RunRecord> parse_run_record(std::string_view text, std::string& error) {
-  const Json json = Json::parse(text, nullptr, false);
-  if (json.is_discarded()) {
-    error = "not a JSON object";
+  // The shared front end: a line nested deeper than common::kMaxJsonDepth is refused before
+  // nlohmann-json parses it (each line is a document of its own).
+  auto parsed = common::detail::parse_json<Json>(text, "");
+  if (!parsed.ok()) {
+    error = parsed.error->message;
     return std::nullopt;
   }
+  const Json& json = *parsed.document;
   if (!json.is_object()) {
     error = "not a run record (a JSON object)";
     return std::nullopt;
@@ -288,14 +294,12 @@ RunsFile read_runs(const std::filesystem::path& file) {
   RunsFile result;
   std::error_code error;
   if (!std::filesystem::exists(file, error)) return result;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    result.diagnostics.push_back({file.string(), 0, 0, dsl::Severity::Error, "cannot open the file", "", ""});
+  common::TextFile read = common::read_text_file(file, common::kMaxRunsFileBytes, "runs file");
+  if (!read.ok()) {
+    result.diagnostics.push_back(std::move(*read.error));
     return result;
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string& text = read.text;
   std::map<std::string, int> lines_of_keys;
   std::size_t start = 0;
   int line_number = 0;

@@ -8,7 +8,9 @@
 #include <system_error>
 #include <type_traits>
 
-#include "sim/detail/json_locate.hpp"
+#include "common/detail/json.hpp"
+#include "common/json.hpp"
+#include "common/text_file.hpp"
 
 namespace fuzzynav::sim {
 
@@ -543,29 +545,8 @@ std::string relative_path(const std::string& stored, const std::filesystem::path
   return relative.empty() ? stored : relative.generic_string();
 }
 
-// The nlohmann message without its "[json.exception.parse_error.101] parse error at line 1,
-// column 2: " prefix (our own diagnostic carries the position).
-std::string parse_message(const std::string& what) {
-  std::string message = what;
-  const std::size_t bracket = message.find("] ");
-  if (bracket != std::string::npos) message = message.substr(bracket + 2);
-  const std::size_t colon = message.find(": ");
-  if (message.rfind("parse error", 0) == 0 && colon != std::string::npos) message = message.substr(colon + 2);
-  return "invalid JSON: " + message;
-}
-
-dsl::Diagnostic diagnostic_at(std::string_view text, const std::string& file, std::size_t offset,
-                              std::string message, std::string json_path) {
-  dsl::Diagnostic d;
-  d.file = file;
-  const dsl::SourcePosition position = dsl::position_of(text, offset);
-  d.line = position.line;
-  d.column = position.column;
-  d.source_line = std::string(position.line_text);
-  d.message = std::move(message);
-  d.json_path = std::move(json_path);
-  return d;
-}
+// One set of limits (docs/architecture.md): the scenario's depth limit is the shared one.
+static_assert(kMaxNestingDepth == common::kMaxJsonDepth);
 
 }  // namespace
 
@@ -575,28 +556,17 @@ ScenarioLoad parse_scenario(std::string_view text, const std::string& file_name,
   if (text.size() > kMaxScenarioFileBytes) {
     dsl::Diagnostic d;
     d.file = file_name;
-    d.message = "the scenario is too large (" + std::to_string(text.size()) + " bytes; at most " +
-                std::to_string(kMaxScenarioFileBytes) + ")";
+    d.message = "the scenario is " + std::to_string(text.size()) + " bytes, more than the limit of " +
+                std::to_string(kMaxScenarioFileBytes);
     result.diagnostics.push_back(std::move(d));
     return result;
   }
-  if (const auto deep = detail::find_excess_nesting(text, kMaxNestingDepth)) {
-    result.diagnostics.push_back(
-        diagnostic_at(text, file_name, *deep,
-                      "JSON nested deeper than " + std::to_string(kMaxNestingDepth) + " levels", ""));
+  auto parsed = common::detail::parse_json<Json>(text, file_name, kMaxNestingDepth);
+  if (!parsed.ok()) {
+    result.diagnostics.push_back(std::move(*parsed.error));
     return result;
   }
-  Json document;
-  try {
-    document = Json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
-    result.diagnostics.push_back(diagnostic_at(text, file_name, offset, parse_message(e.what()), ""));
-    return result;
-  } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
-    result.diagnostics.push_back(diagnostic_at(text, file_name, 0, parse_message(e.what()), ""));
-    return result;
-  }
+  const Json& document = *parsed.document;
 
   Context context;
   Scenario scenario;
@@ -609,20 +579,13 @@ ScenarioLoad parse_scenario(std::string_view text, const std::string& file_name,
     if (context.errors.empty()) check_scenario(scenario, context);
   }
 
+  const common::JsonIndex positions(context.errors.empty() ? std::string_view() : text);
   for (const Pending& pending : context.errors) {
     // The path may not exist in the text (a wall written as a bare list of points has no
-    // "points" member): fall back to its longest existing prefix.
-    std::string locate = pending.locate;
-    bool member_name = pending.member_name;
-    std::optional<std::size_t> found = detail::locate_json_pointer(text, locate, member_name);
-    while (!found && !locate.empty()) {
-      locate.erase(locate.rfind('/'));
-      member_name = false;
-      found = detail::locate_json_pointer(text, locate, member_name);
-    }
-    const std::size_t offset = found.value_or(0);
-    result.diagnostics.push_back(diagnostic_at(text, file_name, offset, pending.message,
-                                               pending.json_path.empty() ? "/" : pending.json_path));
+    // "points" member): the index falls back to its longest existing prefix.
+    const std::size_t offset = positions.nearest_offset(pending.locate, pending.member_name);
+    result.diagnostics.push_back(common::diagnostic_at(text, file_name, offset, pending.message,
+                                                       pending.json_path.empty() ? "/" : pending.json_path));
   }
   if (!result.diagnostics.empty()) return result;
 
@@ -641,38 +604,15 @@ ScenarioLoad parse_scenario(std::string_view text, const std::string& file_name,
 }
 
 ScenarioLoad load_scenario(const std::filesystem::path& file) {
-  ScenarioLoad result;
-  const std::string name = file.string();
-  auto fail = [&](std::string message) {
-    dsl::Diagnostic d;
-    d.file = name;
-    d.message = std::move(message);
-    result.diagnostics.push_back(std::move(d));
+  common::TextFile read = common::read_text_file(file, kMaxScenarioFileBytes, "scenario");
+  if (!read.ok()) {
+    ScenarioLoad result;
+    result.diagnostics.push_back(std::move(*read.error));
     return result;
-  };
-  std::error_code error;
-  const auto status = std::filesystem::status(file, error);
-  if (error || !std::filesystem::exists(status)) return fail("cannot read the scenario: no such file");
-  if (std::filesystem::is_directory(status)) return fail("cannot read the scenario: it is a directory");
-  const auto size = std::filesystem::file_size(file, error);
-  if (!error && size > kMaxScenarioFileBytes)
-    return fail("the scenario is too large (" + std::to_string(size) + " bytes; at most " +
-                std::to_string(kMaxScenarioFileBytes) + ")");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return fail("cannot read the scenario: permission denied or unreadable");
-  std::string text;
-  text.reserve(error ? 0 : static_cast<std::size_t>(size));
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxScenarioFileBytes)
-      return fail("the scenario is too large (more than " + std::to_string(kMaxScenarioFileBytes) +
-                  " bytes)");
   }
-  if (in.bad()) return fail("cannot read the scenario: read error");
   std::filesystem::path base = file.parent_path();
   if (base.empty()) base = ".";
-  return parse_scenario(text, name, base);
+  return parse_scenario(read.text, file.string(), base);
 }
 
 std::string to_json_text(const Scenario& scenario, const std::filesystem::path& paths_relative_to) {

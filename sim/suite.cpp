@@ -8,7 +8,9 @@
 #include <sstream>
 #include <thread>
 
-#include "sim/detail/json_locate.hpp"
+#include "common/detail/json.hpp"
+#include "common/json.hpp"
+#include "common/text_file.hpp"
 
 namespace fuzzynav::sim {
 namespace {
@@ -254,28 +256,6 @@ void read_list(const Json& node, const std::string& path, std::vector<T>& out, R
   out = std::move(values);
 }
 
-dsl::Diagnostic at_offset(std::string_view text, const std::string& file, std::size_t offset,
-                          std::string message, std::string json_path) {
-  dsl::Diagnostic d;
-  d.file = file;
-  const dsl::SourcePosition position = dsl::position_of(text, offset);
-  d.line = position.line;
-  d.column = position.column;
-  d.source_line = std::string(position.line_text);
-  d.message = std::move(message);
-  d.json_path = std::move(json_path);
-  return d;
-}
-
-std::string parse_message(const std::string& what) {
-  std::string message = what;
-  const std::size_t bracket = message.find("] ");
-  if (bracket != std::string::npos) message = message.substr(bracket + 2);
-  const std::size_t colon = message.find(": ");
-  if (message.rfind("parse error", 0) == 0 && colon != std::string::npos) message = message.substr(colon + 2);
-  return "invalid JSON: " + message;
-}
-
 }  // namespace
 
 std::size_t Suite::world_count() const {
@@ -295,25 +275,14 @@ SuiteLoad parse_suite(std::string_view text, const std::string& file_name,
     return result;
   };
   if (text.size() > kMaxSuiteFileBytes)
-    return whole_file_error("the suite is too large (" + std::to_string(text.size()) + " bytes; at most " +
-                            std::to_string(kMaxSuiteFileBytes) + ")");
-  if (const auto deep = detail::find_excess_nesting(text, kMaxNestingDepth)) {
-    result.diagnostics.push_back(
-        at_offset(text, file_name, *deep,
-                  "JSON nested deeper than " + std::to_string(kMaxNestingDepth) + " levels", ""));
+    return whole_file_error("the suite file is " + std::to_string(text.size()) + " bytes, more than the limit of " +
+                            std::to_string(kMaxSuiteFileBytes));
+  auto parsed = common::detail::parse_json<Json>(text, file_name, kMaxNestingDepth);
+  if (!parsed.ok()) {
+    result.diagnostics.push_back(std::move(*parsed.error));
     return result;
   }
-  Json document;
-  try {
-    document = Json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    result.diagnostics.push_back(
-        at_offset(text, file_name, e.byte > 0 ? e.byte - 1 : 0, parse_message(e.what()), ""));
-    return result;
-  } catch (const nlohmann::json::exception& e) {
-    result.diagnostics.push_back(at_offset(text, file_name, 0, parse_message(e.what()), ""));
-    return result;
-  }
+  const Json& document = *parsed.document;
 
   Reader r;
   Suite suite;
@@ -377,39 +346,22 @@ SuiteLoad parse_suite(std::string_view text, const std::string& file_name,
     }
   }
 
-  for (const Pending& p : r.errors) {
-    const auto offset = detail::locate_json_pointer(text, p.locate, p.member_name);
-    result.diagnostics.push_back(at_offset(text, file_name, offset.value_or(0), p.message, p.json_path));
-  }
+  const common::JsonIndex positions(r.errors.empty() ? std::string_view() : text);
+  for (const Pending& p : r.errors)
+    result.diagnostics.push_back(common::diagnostic_at(
+        text, file_name, positions.nearest_offset(p.locate, p.member_name), p.message, p.json_path));
   if (r.errors.empty()) result.suite = std::move(suite);
   return result;
 }
 
 SuiteLoad load_suite(const std::filesystem::path& file) {
-  const std::string name = file.string();
-  SuiteLoad result;
-  std::error_code error;
-  if (std::filesystem::is_directory(file, error)) {
-    result.diagnostics.push_back(
-        {name, 0, 0, dsl::Severity::Error, "is a directory, not a suite file", "", ""});
+  common::TextFile read = common::read_text_file(file, kMaxSuiteFileBytes, "suite file");
+  if (!read.ok()) {
+    SuiteLoad result;
+    result.diagnostics.push_back(std::move(*read.error));
     return result;
   }
-  const auto size = std::filesystem::file_size(file, error);
-  if (!error && size > kMaxSuiteFileBytes) {
-    result.diagnostics.push_back({name, 0, 0, dsl::Severity::Error,
-                                  "the suite is too large (" + std::to_string(size) + " bytes; at most " +
-                                      std::to_string(kMaxSuiteFileBytes) + ")",
-                                  "", ""});
-    return result;
-  }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    result.diagnostics.push_back({name, 0, 0, dsl::Severity::Error, "cannot open the suite file", "", ""});
-    return result;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_suite(text.str(), name, file.parent_path());
+  return parse_suite(read.text, file.string(), file.parent_path());
 }
 
 std::vector<std::string> suite_world_ids(const Suite& suite) {
@@ -450,13 +402,13 @@ SuiteWorlds expand_suite(const Suite& suite, const Footprint& footprint, unsigne
     }
   }
 
+  const common::JsonIndex positions(suite.text);  // read from several threads: const
   auto diagnostic = [&](const std::string& json_path, std::string message) {
     dsl::Diagnostic d;
     d.file = suite.file;
     d.message = std::move(message);
     d.json_path = json_path;
-    const auto offset = detail::locate_json_pointer(suite.text, json_path);
-    if (offset) {
+    if (const auto offset = positions.value_offset(json_path)) {
       const dsl::SourcePosition position = dsl::position_of(suite.text, *offset);
       d.line = position.line;
       d.column = position.column;

@@ -1,3 +1,4 @@
+add_subdirectory(common)
 add_subdirectory(fuzzy_engine)
 add_subdirectory(dsl)
 add_subdirectory(vehicle)

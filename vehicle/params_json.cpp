@@ -1,17 +1,17 @@
 #include "vehicle/params_json.hpp"
 
-#include "dsl/rulebase.hpp"
-
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <set>
-#include <sstream>
+
+#include "common/detail/json.hpp"
+#include "common/json.hpp"
+#include "common/limits.hpp"
+#include "common/text_file.hpp"
 
 namespace fuzzynav::vehicle {
 namespace {
@@ -133,14 +133,21 @@ std::string units_list(Dimension d) {
 
 class Loader {
  public:
-  Loader(const std::string& file, std::vector<dsl::Diagnostic>& out) : file_(file), out_(out) {}
+  Loader(std::string_view text, const std::string& file, std::vector<common::Diagnostic>& out)
+      : text_(text), positions_(text), file_(file), out_(out) {}
 
-  void error(const std::string& path, const std::string& message) {
-    dsl::Diagnostic d;
-    d.file = file_;
-    d.message = message;
-    d.json_path = path.empty() ? "/" : path;
-    out_.push_back(std::move(d));
+  // An error at `path`: at its value, or its member name (`at_name`, e.g. an unknown key), or,
+  // for a value that is missing, at the closest enclosing object that is there.
+  void error(const std::string& path, const std::string& message, bool at_name = false) {
+    out_.push_back(common::diagnostic_at(text_, file_, positions_.nearest_offset(path, at_name), message,
+                                         path.empty() ? "/" : path));
+  }
+
+  // An impossible value of the field at `path`: at its number ({"value": X}) when written.
+  void value_error(const std::string& path, const std::string& message) {
+    const auto number = positions_.value_offset(path + "/value");
+    out_.push_back(common::diagnostic_at(text_, file_, number ? *number : positions_.nearest_offset(path),
+                                         message, path.empty() ? "/" : path));
   }
 
   // Reports every key of `node` (an object at `path`) that is not in `known`.
@@ -148,10 +155,11 @@ class Loader {
     for (const auto& [key, value] : node.items()) {
       if (known.count(key) || is_comment_key(key)) continue;
       std::vector<std::string> candidates(known.begin(), known.end());
-      const std::string suggestion = dsl::closest_name(key, candidates);
-      error(path + "/" + key,
+      const std::string suggestion = common::closest_name(key, candidates);
+      error(common::json_pointer_join(path, key),
             "unknown key '" + key + "'" +
-                (suggestion.empty() ? std::string() : "; did you mean '" + suggestion + "'?"));
+                (suggestion.empty() ? std::string() : "; did you mean '" + suggestion + "'?"),
+            true);
     }
   }
 
@@ -231,7 +239,7 @@ class Loader {
     }
     for (const auto& [key, value] : node->items()) {
       if (key != "value" && key != "unit" && !is_comment_key(key))
-        error(f.path + "/" + key, "unknown key '" + key + "'");
+        error(common::json_pointer_join(f.path, key), "unknown key '" + key + "'", true);
     }
     if (!node->contains("value") || !(*node)["value"].is_number()) {
       error(f.path + "/value", "missing or not a number");
@@ -252,76 +260,43 @@ class Loader {
           "unit '" + unit + "' does not fit this value; expected one of " + units_list(f.dimension));
   }
 
+  std::string_view text_;
+  common::JsonIndex positions_;
   const std::string& file_;
-  std::vector<dsl::Diagnostic>& out_;
+  std::vector<common::Diagnostic>& out_;
 };
 
 }  // namespace
 
 ParamsLoad parse_params(std::string_view text, const std::string& file_name) {
   ParamsLoad result;
-  json root;
-  try {
-    root = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    dsl::Diagnostic d;
-    d.file = file_name;
-    const std::size_t offset = e.byte > 0 ? static_cast<std::size_t>(e.byte - 1) : 0;
-    const dsl::SourcePosition position = dsl::position_of(text, std::min(offset, text.size()));
-    d.line = position.line;
-    d.column = position.column;
-    d.source_line = std::string(position.line_text);
-    // nlohmann's message starts with "[json.exception.parse_error.101] parse error at line ...".
-    std::string message = e.what();
-    const std::size_t colon = message.find(": ", message.find("parse error"));
-    d.message = "invalid JSON: " + (colon == std::string::npos ? message : message.substr(colon + 2));
-    result.diagnostics.push_back(std::move(d));
-    return result;
-  } catch (const json::exception& e) {
-    // e.g. out_of_range for a number beyond double's range: no byte position is given.
-    dsl::Diagnostic d;
-    d.file = file_name;
-    d.message = std::string("invalid JSON: ") + e.what();
-    result.diagnostics.push_back(std::move(d));
+  // The shared front end: nesting refused before nlohmann-json recurses (a 100 000-deep value
+  // used to overflow the stack in dump()), syntax errors and 1e400 at their line and column.
+  auto parsed = common::detail::parse_json<json>(text, file_name);
+  if (!parsed.ok()) {
+    result.diagnostics.push_back(std::move(*parsed.error));
     return result;
   }
+  const json& root = *parsed.document;
   Params params = table_a1();
-  Loader loader(file_name, result.diagnostics);
+  Loader loader(text, file_name, result.diagnostics);
   loader.load(root, params);
   if (result.diagnostics.empty()) {
-    for (const ParamError& e : validate(params)) loader.error(e.path, e.message);
+    // A physically impossible value: at its number when the file gives it.
+    for (const ParamError& e : validate(params)) loader.value_error(e.path, e.message);
   }
   if (result.diagnostics.empty()) result.params = params;
   return result;
 }
 
 ParamsLoad load_params_file(const std::string& path) {
-  const auto fail = [&](std::string message) {
+  common::TextFile file = common::read_text_file(path, common::kMaxTextFileBytes, "vehicle file");
+  if (!file.ok()) {
     ParamsLoad result;
-    dsl::Diagnostic d;
-    d.file = path;
-    d.message = std::move(message);
-    result.diagnostics.push_back(std::move(d));
+    result.diagnostics.push_back(std::move(*file.error));
     return result;
-  };
-  // A directory opens (and reads as empty) on Linux; a huge file would be read whole. The
-  // limit is the rulebases' (docs/reliability.md): a vehicle file is a few kilobytes.
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) return fail("cannot read the vehicle file: it is a directory");
-  const auto size = std::filesystem::file_size(path, error);
-  if (!error && size > dsl::kMaxFileBytes)
-    return fail("the vehicle file is " + std::to_string(size) + " bytes, more than the limit of " +
-                std::to_string(dsl::kMaxFileBytes));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail("cannot open the vehicle file");
-  std::string text;
-  char chunk[1 << 16];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {  // a FIFO has no trustworthy size
-    text.append(chunk, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > dsl::kMaxFileBytes)
-      return fail("the vehicle file is more than " + std::to_string(dsl::kMaxFileBytes) + " bytes, the limit");
   }
-  return parse_params(text, path);
+  return parse_params(file.text, path);
 }
 
 std::string params_to_json(const Params& params, std::string_view name) {

@@ -1,6 +1,7 @@
-// JSON rulebase -> Spec. nlohmann-json parses (and names syntax errors by byte offset); a small
-// scanner over the same text maps every JSON pointer to the offset of its value, so that type
-// and key errors, and errors inside rule strings, get a line and column as well as a path.
+// JSON rulebase -> Spec. The shared JSON front end (common/detail/json.hpp) refuses deep nesting
+// and parses (syntax errors and 1e400 at their line and column); its index of the same text maps
+// every JSON pointer to the offset of its value, so that type and key errors, and errors inside
+// rule strings, get a line and column as well as a path.
 #include "dsl/detail/json_reader.hpp"
 
 #include <charconv>
@@ -8,135 +9,15 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "common/detail/json.hpp"
+#include "common/json.hpp"
 #include "dsl/detail/numbers.hpp"
 
 namespace fuzzynav::dsl::detail {
 namespace {
 using Json = nlohmann::ordered_json;
 
-constexpr std::size_t kMaxDepth = 128;  // a rulebase is 5 levels deep; refuse pathological nesting
-
-std::string pointer_token(std::string_view key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~')
-      out += "~0";
-    else if (c == '/')
-      out += "~1";
-    else
-      out += c;
-  }
-  return out;
-}
-
-// ---- positions: JSON pointer -> byte offset of the value (text already known to be valid) ---
-class PositionScanner {
- public:
-  explicit PositionScanner(std::string_view text) : text_(text) {}
-
-  void scan() {
-    skip_blanks();
-    value("");
-  }
-
-  std::map<std::string, std::size_t> values;                        // pointer -> value offset
-  std::map<std::string, std::size_t> keys;                          // pointer -> offset of its key
-  std::vector<std::pair<std::string, std::size_t>> duplicate_keys;  // pointer, key offset
-
- private:
-  void skip_blanks() {
-    while (at_ < text_.size() &&
-           (text_[at_] == ' ' || text_[at_] == '\t' || text_[at_] == '\n' || text_[at_] == '\r'))
-      ++at_;
-  }
-  std::string string_literal() {  // decoded enough for keys: escapes kept as written but for \" and \\ .
-    std::string out;
-    ++at_;  // opening quote
-    while (at_ < text_.size() && text_[at_] != '"') {
-      if (text_[at_] == '\\' && at_ + 1 < text_.size()) {
-        const char e = text_[at_ + 1];
-        if (e == 'u') {
-          out += std::string(text_.substr(at_, 6));
-          at_ += 6;
-          continue;
-        }
-        out += e == 'n' ? '\n' : e == 't' ? '\t' : e == 'r' ? '\r' : e == 'b' ? '\b' : e == 'f' ? '\f' : e;
-        at_ += 2;
-        continue;
-      }
-      out += text_[at_++];
-    }
-    ++at_;  // closing quote
-    return out;
-  }
-  // Like nlohmann-json, a repeated key's last value is the one that counts.
-  void value(const std::string& pointer) {
-    values.insert_or_assign(pointer, at_);
-    if (at_ >= text_.size()) return;
-    const char c = text_[at_];
-    if (c == '{') {
-      ++at_;
-      std::set<std::string> seen;
-      skip_blanks();
-      while (at_ < text_.size() && text_[at_] != '}') {
-        const std::size_t key_offset = at_;
-        const std::string key = string_literal();
-        const std::string child = pointer + "/" + pointer_token(key);
-        if (!seen.insert(key).second) duplicate_keys.emplace_back(child, key_offset);
-        keys.insert_or_assign(child, key_offset);
-        skip_blanks();
-        ++at_;  // ':'
-        skip_blanks();
-        value(child);
-        skip_blanks();
-        if (at_ < text_.size() && text_[at_] == ',') ++at_;
-        skip_blanks();
-      }
-      ++at_;
-    } else if (c == '[') {
-      ++at_;
-      std::size_t index = 0;
-      skip_blanks();
-      while (at_ < text_.size() && text_[at_] != ']') {
-        value(pointer + "/" + std::to_string(index++));
-        skip_blanks();
-        if (at_ < text_.size() && text_[at_] == ',') ++at_;
-        skip_blanks();
-      }
-      ++at_;
-    } else if (c == '"') {
-      string_literal();
-    } else {
-      while (at_ < text_.size() && text_[at_] != ',' && text_[at_] != '}' && text_[at_] != ']' &&
-             text_[at_] != ' ' && text_[at_] != '\n' && text_[at_] != '\r' && text_[at_] != '\t')
-        ++at_;
-    }
-  }
-  std::string_view text_;
-  std::size_t at_ = 0;
-};
-
-// The deepest nesting of arrays and objects, outside strings.
-std::size_t nesting_depth(std::string_view text) {
-  std::size_t depth = 0, deepest = 0;
-  bool in_string = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      if (c == '\\')
-        ++i;
-      else if (c == '"')
-        in_string = false;
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      deepest = std::max(deepest, ++depth);
-    } else if ((c == ']' || c == '}') && depth > 0) {
-      --depth;
-    }
-  }
-  return deepest;
-}
+std::string pointer_token(std::string_view key) { return common::json_pointer_token(key); }
 
 // For a string literal at `offset` in the source: the source offset of each decoded byte (and
 // one past the end). Escapes map all their bytes to the backslash.
@@ -203,7 +84,7 @@ std::string number_text(const Json& value) {
 
 class JsonReader {
  public:
-  JsonReader(const SourceText& source, DiagnosticList& diagnostics, const PositionScanner& positions)
+  JsonReader(const SourceText& source, DiagnosticList& diagnostics, const common::JsonIndex& positions)
       : source_(source), d_(diagnostics), positions_(positions) {}
 
   std::optional<EngineSpec> read(const Json& root) {
@@ -253,7 +134,7 @@ class JsonReader {
       for (std::size_t i = 0; i < blocks->size(); ++i)
         if (auto block = read_block((*blocks)[i], "/rule_blocks/" + std::to_string(i)))
           spec.sections.emplace_back(std::move(*block));
-    for (const auto& [pointer, offset] : positions_.duplicate_keys)
+    for (const auto& [pointer, offset] : positions_.duplicate_keys())
       d_.error({offset, pointer}, "duplicate key (a JSON object names each key once)");
     return spec;
   }
@@ -262,8 +143,7 @@ class JsonReader {
   enum class Kind { String, Number, Boolean, Array, Object, StringOrNull, NumberOrNull, ObjectOrNull };
 
   Where where(const std::string& pointer) const {
-    const auto it = positions_.values.find(pointer);
-    return {it == positions_.values.end() ? kNoOffset : it->second, pointer};
+    return {positions_.value_offset(pointer).value_or(kNoOffset), pointer};
   }
   void error(const std::string& pointer, std::string message) {
     d_.error(where(pointer), std::move(message));
@@ -334,8 +214,7 @@ class JsonReader {
       if (std::find(known.begin(), known.end(), key) != known.end()) continue;
       const std::string near = closest_name(key, known);
       const std::string child = pointer + "/" + pointer_token(key);
-      const auto key_offset = positions_.keys.find(child);
-      const Where key_at{key_offset == positions_.keys.end() ? kNoOffset : key_offset->second, child};
+      const Where key_at{positions_.key_offset(child).value_or(kNoOffset), child};
       d_.error(key_at,
                "unknown key \"" + key + "\"" + (near.empty() ? "" : "; did you mean \"" + near + "\"?"));
     }
@@ -558,54 +437,19 @@ class JsonReader {
 
   const SourceText& source_;
   DiagnosticList& d_;
-  const PositionScanner& positions_;
+  const common::JsonIndex& positions_;
 };
 
-// nlohmann's message without its own "[json.exception...] parse error at line L, column C: "
-// prefix (we give the position ourselves).
-std::string json_syntax_message(const std::string& what) {
-  std::string message = what;
-  const std::size_t column = message.find("column ");
-  if (column != std::string::npos) {
-    const std::size_t colon = message.find(": ", column);
-    if (colon != std::string::npos) message = message.substr(colon + 2);
-  } else if (const std::size_t bracket = message.find("] "); bracket != std::string::npos) {
-    message = message.substr(bracket + 2);
-  }
-  return "invalid JSON: " + message;
-}
 }  // namespace
 
 std::optional<EngineSpec> read_json(const SourceText& source, DiagnosticList& diagnostics) {
-  const std::string_view text = source.text();
-  if (nesting_depth(text) > kMaxDepth) {
-    diagnostics.error(
-        {}, "JSON nested deeper than " + std::to_string(kMaxDepth) + " levels: this is not a rulebase");
+  auto parsed = common::detail::parse_json<Json>(source.text(), source.file());
+  if (!parsed.ok()) {
+    diagnostics.add(std::move(*parsed.error));
     return std::nullopt;
   }
-  Json root;
-  try {
-    root = Json::parse(text.begin(), text.end());
-  } catch (const Json::parse_error& e) {
-    // `byte` is 1-based: the position of the character that could not be read.
-    const std::size_t offset = e.byte == 0 ? 0 : std::min<std::size_t>(e.byte - 1, text.size());
-    diagnostics.error({offset, {}}, json_syntax_message(e.what()));
-    return std::nullopt;
-  } catch (const Json::exception& e) {
-    // out_of_range.406: a number beyond a double ("1e400"). nlohmann gives no position but
-    // quotes the number: point at its first occurrence.
-    std::string message = e.what();
-    if (const std::size_t bracket = message.find("] "); bracket != std::string::npos) message = message.substr(bracket + 2);
-    std::size_t offset = 0;
-    const std::size_t open = message.find('\''), close = message.rfind('\'');
-    if (open != std::string::npos && close > open + 1)
-      offset = std::min(text.size(), text.find(message.substr(open + 1, close - open - 1)));
-    diagnostics.error({offset, {}}, "invalid JSON: " + message + " (beyond the range of a double)");
-    return std::nullopt;
-  }
-  PositionScanner positions(text);
-  positions.scan();
-  return JsonReader(source, diagnostics, positions).read(root);
+  const common::JsonIndex positions(source.text());
+  return JsonReader(source, diagnostics, positions).read(*parsed.document);
 }
 
 }  // namespace fuzzynav::dsl::detail

@@ -5,7 +5,6 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "sim/detail/json_locate.hpp"
 #include "sim/scenario.hpp"
 
 using namespace fuzzynav::sim;
@@ -250,7 +249,7 @@ TEST_CASE("load_scenario reports unreadable files by name", "[scenario]") {
     const ScenarioLoad load = load_scenario(dir / "nope.json");
     REQUIRE(load.diagnostics.size() == 1);
     CHECK(load.diagnostics[0].file == (dir / "nope.json").string());
-    CHECK(load.diagnostics[0].message.find("no such file") != std::string::npos);
+    CHECK(load.diagnostics[0].message == "cannot open the scenario");
   }
   SECTION("a directory") {
     const ScenarioLoad load = load_scenario(dir);
@@ -263,23 +262,6 @@ TEST_CASE("load_scenario reports unreadable files by name", "[scenario]") {
     REQUIRE(load.diagnostics.empty());
     CHECK(fs::path(load.scenario->rulebase) == (fs::absolute(dir) / "r.fll").lexically_normal());
   }
-}
-
-TEST_CASE("the JSON locator finds values and member names", "[scenario][locate]") {
-  using fuzzynav::sim::detail::locate_json_pointer;
-  const std::string text = R"({"a": {"b~c": [10, {"d/e": "x"}], "f": 1}, "g": "\"}"})";
-  CHECK(locate_json_pointer(text, "") == 0u);
-  CHECK(locate_json_pointer(text, "/g") == text.find("\"\\\"}\""));
-  CHECK(locate_json_pointer(text, "/a/b~0c/1/d~1e") == text.find("\"x\""));
-  CHECK(locate_json_pointer(text, "/a/b~0c/0") == text.find("10"));
-  CHECK(locate_json_pointer(text, "/a/f", true) == text.find("\"f\""));
-  // A repeated name: the last one wins, as in the parser.
-  const std::string repeated = R"({"a": 1, "b": 2, "a": 5})";
-  CHECK(locate_json_pointer(repeated, "/a") == repeated.find("5"));
-  CHECK(locate_json_pointer(repeated, "/a", true) == repeated.rfind("\"a\""));
-  CHECK_FALSE(locate_json_pointer(text, "/zzz"));
-  CHECK_FALSE(locate_json_pointer(text, "/a/b~0c/7"));
-  CHECK_FALSE(locate_json_pointer(text, "/g/0"));
 }
 
 namespace {

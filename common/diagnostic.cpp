@@ -1,10 +1,10 @@
-#include "dsl/diagnostic.hpp"
+#include "common/diagnostic.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <nlohmann/json.hpp>
 
-namespace fuzzynav::dsl {
+namespace fuzzynav::common {
 
 std::string_view name_of(Severity severity) {
   switch (severity) {
@@ -147,4 +147,24 @@ SourcePosition position_of(std::string_view text, std::size_t offset) {
   return position;
 }
 
-}  // namespace fuzzynav::dsl
+Diagnostic diagnostic_at(std::string_view text, const std::string& file, std::size_t offset, std::string message,
+                         std::string json_path) {
+  Diagnostic d;
+  d.file = file;
+  const SourcePosition position = position_of(text, offset);
+  d.line = position.line;
+  d.column = position.column;
+  d.source_line = std::string(position.line_text);
+  d.message = std::move(message);
+  d.json_path = std::move(json_path);
+  return d;
+}
+
+Diagnostic file_error(const std::string& file, std::string message) {
+  Diagnostic d;
+  d.file = file;
+  d.message = std::move(message);
+  return d;
+}
+
+}  // namespace fuzzynav::common

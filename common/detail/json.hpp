@@ -1,0 +1,50 @@
+// Parsing JSON with nlohmann-json behind the shared guard (internal: included by the readers'
+// .cpp files only, never by an installed header). Every reader parses through parse_json, so
+// every one refuses the same nesting depth before nlohmann recurses, and reports syntax errors
+// and out-of-range numbers (1e400) the same way, at their line and column.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "common/diagnostic.hpp"
+#include "common/json.hpp"
+
+namespace fuzzynav::common::detail {
+
+// The positioned diagnostic for an exception nlohmann-json threw while parsing `text`:
+// "invalid JSON: MESSAGE" at the byte it names (parse errors), or at the number that does not
+// fit a double (out_of_range.406, which carries no position).
+Diagnostic json_exception_diagnostic(std::string_view text, const std::string& file,
+                                     const nlohmann::json::exception& exception);
+
+// Byte offset of the first number token outside strings that overflows a double, or nullopt.
+std::optional<std::size_t> find_overflowing_number(std::string_view text);
+
+template <class Json>
+struct JsonParse {
+  std::optional<Json> document;     // set when the text parsed
+  std::optional<Diagnostic> error;  // else: why, positioned
+  bool ok() const { return document.has_value(); }
+};
+
+// Parses `text` (named `file` in the diagnostic) as one JSON document, refusing nesting deeper
+// than `max_depth` before nlohmann-json sees it.
+template <class Json = nlohmann::ordered_json>
+JsonParse<Json> parse_json(std::string_view text, const std::string& file, int max_depth = kMaxJsonDepth) {
+  JsonParse<Json> result;
+  if (auto deep = check_json_nesting(text, file, max_depth)) {
+    result.error = std::move(deep);
+    return result;
+  }
+  try {
+    result.document = Json::parse(text.begin(), text.end());
+  } catch (const nlohmann::json::exception& e) {
+    result.error = json_exception_diagnostic(text, file, e);
+  }
+  return result;
+}
+
+}  // namespace fuzzynav::common::detail
