@@ -10,6 +10,7 @@
 
 #include "common/detail/json.hpp"
 #include "common/json.hpp"
+#include "common/limits.hpp"
 #include "common/text_file.hpp"
 
 namespace fuzzynav::sim {
@@ -255,6 +256,10 @@ void read_list(const Json& node, const std::string& path, std::vector<T>& out, R
   }
   out = std::move(values);
 }
+
+// One set of limits (docs/architecture.md): a suite is a hand-written text file like the others.
+static_assert(kMaxSuiteFileBytes == common::kMaxTextFileBytes);
+static_assert(kMaxNestingDepth == common::kMaxJsonDepth);
 
 }  // namespace
 

@@ -11,10 +11,15 @@
 
 #include "common/detail/json.hpp"
 #include "common/json.hpp"
+#include "common/limits.hpp"
 #include "dsl/detail/numbers.hpp"
+#include "dsl/rulebase.hpp"
 
 namespace fuzzynav::dsl::detail {
 namespace {
+
+// One set of limits (docs/architecture.md): a rulebase is read within the shared text-file size.
+static_assert(kMaxFileBytes == common::kMaxTextFileBytes);
 using Json = nlohmann::ordered_json;
 
 std::string pointer_token(std::string_view key) { return common::json_pointer_token(key); }

@@ -58,7 +58,7 @@ TEST_CASE("the load share makes mu * Fz equal D1 at the nominal friction", "[par
 
 TEST_CASE("the shipped vehicle file is Table A1", "[params][json]") {
   const ParamsLoad load = load_params_file(kVehicleFile);
-  INFO(fuzzynav::dsl::format(load.diagnostics));
+  INFO(fuzzynav::common::format(load.diagnostics));
   REQUIRE(load.ok());
   // Written back, the file's values and the built-in defaults give the same document.
   CHECK(params_to_json(*load.params, "x") == params_to_json(table_a1(), "x"));
