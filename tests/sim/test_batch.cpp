@@ -253,6 +253,20 @@ TEST_CASE("batch: records read back, a cut-off last line is detected and dropped
   CHECK(read_runs(scratch("none") / "runs.jsonl").records.empty());
 }
 
+TEST_CASE("batch: each runs.jsonl line is refused beyond the JSON depth limit before parsing", "[batch]") {
+  std::string reason;
+  // 1 (the record) + 63 arrays = 64 levels, the limit: parsed, then not a record.
+  CHECK_FALSE(parse_run_record("{\"world\": " + std::string(63, '[') + std::string(63, ']') + "}", reason));
+  CHECK(reason == "not a run record: \"world\" must be a string");
+  for (const std::size_t depth : {64u, 100'000u}) {
+    CHECK_FALSE(
+        parse_run_record("{\"world\": " + std::string(depth, '[') + std::string(depth, ']') + "}", reason));
+    CHECK(reason == "JSON nested deeper than 64 levels (the limit)");
+  }
+  CHECK_FALSE(parse_run_record("{\"world\": 1e400}", reason));
+  CHECK(reason == "invalid JSON: number overflow parsing '1e400' (beyond the range of a double)");
+}
+
 TEST_CASE("batch: summaries count the outcomes and do not depend on the record order", "[batch]") {
   std::vector<RunRecord> records{
       record("a", 0, "dynamic", 0.75, true, 0.5, "goal_reached", 10.0),

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -158,4 +159,68 @@ TEST_CASE("a vehicle file that is not an object is rejected at its root", "[para
   CHECK_FALSE(load.ok());
   REQUIRE(load.diagnostics.size() == 1);
   CHECK(load.diagnostics[0].json_path == "/");
+}
+
+TEST_CASE("vehicle errors name the line and column as well as the JSON path", "[params][json]") {
+  // Positions counted by hand in the text below (1-based, in bytes).
+  const std::string text =
+      "{\n"
+      "  \"geometry\": {\"wheel_radios\": 1,\n"
+      "                \"track\": \"wide\"},\n"
+      "  \"integration\": {\"integrator\": \"euler\"}\n"
+      "}\n";
+  const ParamsLoad load = parse_params(text, "v.json");
+  CHECK_FALSE(load.ok());
+  const auto find = [&](const std::string& path, const std::string& words) -> const fuzzynav::common::Diagnostic* {
+    for (const auto& d : load.diagnostics)
+      if (d.json_path == path && d.message.find(words) != std::string::npos) return &d;
+    return nullptr;
+  };
+  // An unknown key: at its name.
+  const auto* unknown = find("/geometry/wheel_radios", "unknown key");
+  REQUIRE(unknown);
+  CHECK((unknown->file == "v.json" && unknown->line == 2 && unknown->column == 16));
+  CHECK(unknown->source_line == "  \"geometry\": {\"wheel_radios\": 1,");
+  // A value of the wrong kind: at the value.
+  const auto* track = find("/geometry/track", "must be");
+  REQUIRE(track);
+  CHECK((track->line == 3 && track->column == 26));
+  // A missing value: at the object that should hold it.
+  const auto* missing = find("/geometry/axle_offset", "missing");
+  REQUIRE(missing);
+  CHECK((missing->line == 2 && missing->column == 15));
+  // A missing group: at the document.
+  const auto* no_inertia = find("/inertia/mass", "missing");
+  REQUIRE(no_inertia);
+  CHECK((no_inertia->line == 1 && no_inertia->column == 1));
+  const auto* integrator = find("/integration/integrator", "rk4");
+  REQUIRE(integrator);
+  CHECK((integrator->line == 4 && integrator->column == 33));
+  CHECK(fuzzynav::common::format(*integrator).rfind("v.json:4:33: error: ", 0) == 0);
+}
+
+TEST_CASE("an impossible value is reported at its number", "[params][json]") {
+  const std::string text = vehicle_text_with("\"value\": 0.3\n", "\"value\": 1.5\n");
+  const ParamsLoad load = parse_params(text, "bad.json");
+  REQUIRE_FALSE(load.diagnostics.empty());
+  CHECK(load.diagnostics[0].json_path == "/impact/restitution");
+  const std::size_t at = text.find("1.5\n");
+  const std::size_t line_start = text.rfind('\n', at) + 1;
+  CHECK(load.diagnostics[0].line == 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n')));
+  CHECK(load.diagnostics[0].column == static_cast<int>(at - line_start) + 1);
+}
+
+TEST_CASE("a vehicle value nested beyond the JSON depth limit is refused before parsing", "[params][json]") {
+  // 2 levels (document, "geometry") + 62 arrays = 64, the limit: parsed, then refused as a value.
+  const auto nested = [](int depth) { return std::string(depth, '[') + std::string(depth, ']'); };
+  const ParamsLoad at_limit = parse_params("{\"geometry\": {\"wheel_radius\": " + nested(62) + "}}", "v.json");
+  REQUIRE_FALSE(at_limit.diagnostics.empty());
+  CHECK(at_limit.diagnostics[0].message.find("nested") == std::string::npos);
+  // One more level, or 100 000 (which overflowed the stack in dump() before): one error.
+  for (const int depth : {63, 100'000}) {
+    const ParamsLoad deep = parse_params("{\"geometry\": {\"wheel_radius\": " + nested(depth) + "}}", "v.json");
+    REQUIRE(deep.diagnostics.size() == 1);
+    CHECK(deep.diagnostics[0].message == "JSON nested deeper than 64 levels (the limit)");
+    CHECK(deep.diagnostics[0].column == 30 + 63);  // the 63rd '[' opens level 65
+  }
 }
