@@ -178,7 +178,8 @@ std::optional<BenchManifest> read_manifest(const std::filesystem::path& director
   } catch (const std::exception& e) {
     // nlohmann's "[json.exception.out_of_range.403] " prefix is for programmers, not users.
     std::string what = e.what();
-    if (const std::size_t bracket = what.find("] "); what.rfind("[json.exception", 0) == 0 && bracket != std::string::npos)
+    if (const std::size_t bracket = what.find("] ");
+        what.rfind("[json.exception", 0) == 0 && bracket != std::string::npos)
       what = what.substr(bracket + 2);
     error = file.string() + ": error: not a bench manifest (" + what + ")";
     return std::nullopt;

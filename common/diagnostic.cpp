@@ -147,8 +147,8 @@ SourcePosition position_of(std::string_view text, std::size_t offset) {
   return position;
 }
 
-Diagnostic diagnostic_at(std::string_view text, const std::string& file, std::size_t offset, std::string message,
-                         std::string json_path) {
+Diagnostic diagnostic_at(std::string_view text, const std::string& file, std::size_t offset,
+                         std::string message, std::string json_path) {
   Diagnostic d;
   d.file = file;
   const SourcePosition position = position_of(text, offset);

@@ -48,8 +48,8 @@ SourcePosition position_of(std::string_view text, std::size_t offset);
 
 // An error about `file` whose text is `text`, at byte `offset` (its line, column and source
 // line filled in), with an optional JSON path.
-Diagnostic diagnostic_at(std::string_view text, const std::string& file, std::size_t offset, std::string message,
-                         std::string json_path = {});
+Diagnostic diagnostic_at(std::string_view text, const std::string& file, std::size_t offset,
+                         std::string message, std::string json_path = {});
 // An error about `file` as a whole (no position).
 Diagnostic file_error(const std::string& file, std::string message);
 

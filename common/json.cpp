@@ -86,7 +86,8 @@ std::string decode_string(std::string_view raw) {
       case 'u': {
         unsigned code = hex4(raw, i + 1);
         i += 4;
-        if (code >= 0xD800 && code < 0xDC00 && i + 2 < raw.size() && raw[i + 1] == '\\' && raw[i + 2] == 'u') {
+        if (code >= 0xD800 && code < 0xDC00 && i + 2 < raw.size() && raw[i + 1] == '\\' &&
+            raw[i + 2] == 'u') {
           const unsigned low = hex4(raw, i + 3);
           if (low >= 0xDC00 && low < 0xE000) {
             code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);

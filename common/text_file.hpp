@@ -12,7 +12,7 @@
 namespace fuzzynav::common {
 
 struct TextFile {
-  std::string text;                // the whole file (empty when it could not be read)
+  std::string text;                 // the whole file (empty when it could not be read)
   std::optional<Diagnostic> error;  // why it could not be read; names the file, no position
   bool ok() const { return !error.has_value(); }
 };

@@ -280,8 +280,8 @@ SuiteLoad parse_suite(std::string_view text, const std::string& file_name,
     return result;
   };
   if (text.size() > kMaxSuiteFileBytes)
-    return whole_file_error("the suite file is " + std::to_string(text.size()) + " bytes, more than the limit of " +
-                            std::to_string(kMaxSuiteFileBytes));
+    return whole_file_error("the suite file is " + std::to_string(text.size()) +
+                            " bytes, more than the limit of " + std::to_string(kMaxSuiteFileBytes));
   auto parsed = common::detail::parse_json<Json>(text, file_name, kMaxNestingDepth);
   if (!parsed.ok()) {
     result.diagnostics.push_back(std::move(*parsed.error));

@@ -85,7 +85,8 @@ void write_text(const fs::path& file, const std::string& text) {
 std::string nested() { return std::string(kDepth, '[') + std::string(kDepth, ']'); }
 
 fs::path fresh_directory() {
-  const fs::path dir = fs::temp_directory_path() / ("fuzzynav_test_deep_nesting_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("fuzzynav_test_deep_nesting_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -123,16 +124,29 @@ TEST_CASE("deep nesting: every JSON reader refuses 100000 levels with exit 1, na
   };
   const std::vector<Case> cases = {
       {"validate a JSON rulebase", "rulebase.json", "{\n\"inputs\": " + nested() + "}", {"validate", "FILE"}},
-      {"convert a JSON rulebase", "rulebase.json", "{\"name\": \"x\",\n\"properties\": {\"a\": " + nested() + "}}",
+      {"convert a JSON rulebase",
+       "rulebase.json",
+       "{\"name\": \"x\",\n\"properties\": {\"a\": " + nested() + "}}",
        {"convert", "FILE", (out / "x.fll").string()}},
-      {"run a scenario", "scenario.json", "{\"start\": {\"x\": 0, \"y\": 0},\n\"metadata\": " + nested() + "}",
+      {"run a scenario",
+       "scenario.json",
+       "{\"start\": {\"x\": 0, \"y\": 0},\n\"metadata\": " + nested() + "}",
        {"run", "FILE", "--out", out.string()}},
-      {"drive --vehicle", "vehicle.json", "{\"integration\":\n{\"integrator\": " + nested() + "}}",
+      {"drive --vehicle",
+       "vehicle.json",
+       "{\"integration\":\n{\"integrator\": " + nested() + "}}",
        {"drive", "FILE", "--wheels", "10,10", "--time", "0.2", "--out", out.string()}},
-      {"generate --vehicle", "vehicle.json", "{\"geometry\":\n{\"wheel_radius\": " + nested() + "}}",
+      {"generate --vehicle",
+       "vehicle.json",
+       "{\"geometry\":\n{\"wheel_radius\": " + nested() + "}}",
        {"generate", "room", "--seed", "1", "--vehicle", "FILE", "-o", (out / "world.json").string()}},
-      {"test-mf expectations", "expect.json", "{\"cases\":\n" + nested() + "}", {"test-mf", rulebase, "FILE"}},
-      {"bench on a suite", "suite.json", "{\"name\": \"deep\",\n\"groups\": " + nested() + "}",
+      {"test-mf expectations",
+       "expect.json",
+       "{\"cases\":\n" + nested() + "}",
+       {"test-mf", rulebase, "FILE"}},
+      {"bench on a suite",
+       "suite.json",
+       "{\"name\": \"deep\",\n\"groups\": " + nested() + "}",
        {"bench", "FILE", "--jobs", "1", "--quiet", "--out", out.string()}},
   };
   for (const Case& c : cases) {

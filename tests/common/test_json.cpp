@@ -23,7 +23,8 @@ std::string nested_objects(int depth) {
 }
 }  // namespace
 
-TEST_CASE("json: the nesting limit is exact: the limit is accepted, one more level refused", "[common][json]") {
+TEST_CASE("json: the nesting limit is exact: the limit is accepted, one more level refused",
+          "[common][json]") {
   REQUIRE(kMaxJsonDepth == 64);
   CHECK_FALSE(find_excess_nesting(nested(kMaxJsonDepth)));
   CHECK(find_excess_nesting(nested(kMaxJsonDepth + 1)) == static_cast<std::size_t>(kMaxJsonDepth));
@@ -117,7 +118,8 @@ TEST_CASE("json: repeated names: the last wins, every later use is listed", "[co
 }
 
 TEST_CASE("json: malformed text never breaks the index", "[common][json]") {
-  for (const std::string text : {"", "{", "[1,", "{\"a\"", "{\"a\":", "}}]]", "[1 2]", "{\"a\" 1}", "\"open"}) {
+  for (const std::string text :
+       {"", "{", "[1,", "{\"a\"", "{\"a\":", "}}]]", "[1 2]", "{\"a\" 1}", "\"open"}) {
     const JsonIndex index(text);
     CHECK(index.nearest_offset("/a/0") <= text.size());
   }

@@ -27,7 +27,8 @@ void write(const fs::path& file, const std::string& text) { std::ofstream(file, 
 
 TEST_CASE("read_text_file: a file within the limit is read whole, byte for byte", "[common][file]") {
   const fs::path file = scratch("ok.txt");
-  const std::string text = std::string("line 1\r\nline\t2\n", 15) + std::string(200'000, 'x');  // > one read chunk
+  const std::string text =
+      std::string("line 1\r\nline\t2\n", 15) + std::string(200'000, 'x');  // > one read chunk
   write(file, text);
   const TextFile read = read_text_file(file, text.size(), "thing");
   REQUIRE(read.ok());
@@ -38,8 +39,8 @@ TEST_CASE("read_text_file: a file within the limit is read whole, byte for byte"
   REQUIRE_FALSE(over.ok());
   CHECK(over.text.empty());
   CHECK(over.error->file == file.string());
-  CHECK(over.error->message == "the thing is " + std::to_string(text.size()) + " bytes, more than the limit of " +
-                                   std::to_string(text.size() - 1));
+  CHECK(over.error->message == "the thing is " + std::to_string(text.size()) +
+                                   " bytes, more than the limit of " + std::to_string(text.size() - 1));
   CHECK(over.error->line == 0);
 }
 

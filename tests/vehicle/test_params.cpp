@@ -120,7 +120,8 @@ TEST_CASE("vehicle file errors name the JSON path", "[params][json]") {
     CHECK(first_path(load) == "/inertia/mass/value");
   }
   SECTION("an unknown integrator") {
-    const ParamsLoad load = parse_params(vehicle_text_with("\"semi-implicit-euler\"", "\"euler\""), "bad.json");
+    const ParamsLoad load =
+        parse_params(vehicle_text_with("\"semi-implicit-euler\"", "\"euler\""), "bad.json");
     CHECK_FALSE(load.ok());
     CHECK(first_path(load) == "/integration/integrator");
   }
@@ -148,7 +149,8 @@ TEST_CASE("a missing vehicle file is an error naming it", "[params][json]") {
 }
 
 TEST_CASE("a number beyond double's range is an error, not a crash", "[params][json]") {
-  const ParamsLoad load = parse_params("{\"inertia\": {\"mass\": {\"value\": 1e400, \"unit\": \"kg\"}}}", "huge.json");
+  const ParamsLoad load =
+      parse_params("{\"inertia\": {\"mass\": {\"value\": 1e400, \"unit\": \"kg\"}}}", "huge.json");
   CHECK_FALSE(load.ok());
   REQUIRE(load.diagnostics.size() == 1);
   CHECK(load.diagnostics[0].message.find("1e400") != std::string::npos);
@@ -171,7 +173,8 @@ TEST_CASE("vehicle errors name the line and column as well as the JSON path", "[
       "}\n";
   const ParamsLoad load = parse_params(text, "v.json");
   CHECK_FALSE(load.ok());
-  const auto find = [&](const std::string& path, const std::string& words) -> const fuzzynav::common::Diagnostic* {
+  const auto find = [&](const std::string& path,
+                        const std::string& words) -> const fuzzynav::common::Diagnostic* {
     for (const auto& d : load.diagnostics)
       if (d.json_path == path && d.message.find(words) != std::string::npos) return &d;
     return nullptr;
@@ -206,19 +209,22 @@ TEST_CASE("an impossible value is reported at its number", "[params][json]") {
   CHECK(load.diagnostics[0].json_path == "/impact/restitution");
   const std::size_t at = text.find("1.5\n");
   const std::size_t line_start = text.rfind('\n', at) + 1;
-  CHECK(load.diagnostics[0].line == 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n')));
+  CHECK(load.diagnostics[0].line ==
+        1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n')));
   CHECK(load.diagnostics[0].column == static_cast<int>(at - line_start) + 1);
 }
 
 TEST_CASE("a vehicle value nested beyond the JSON depth limit is refused before parsing", "[params][json]") {
   // 2 levels (document, "geometry") + 62 arrays = 64, the limit: parsed, then refused as a value.
   const auto nested = [](int depth) { return std::string(depth, '[') + std::string(depth, ']'); };
-  const ParamsLoad at_limit = parse_params("{\"geometry\": {\"wheel_radius\": " + nested(62) + "}}", "v.json");
+  const ParamsLoad at_limit =
+      parse_params("{\"geometry\": {\"wheel_radius\": " + nested(62) + "}}", "v.json");
   REQUIRE_FALSE(at_limit.diagnostics.empty());
   CHECK(at_limit.diagnostics[0].message.find("nested") == std::string::npos);
   // One more level, or 100 000 (which overflowed the stack in dump() before): one error.
   for (const int depth : {63, 100'000}) {
-    const ParamsLoad deep = parse_params("{\"geometry\": {\"wheel_radius\": " + nested(depth) + "}}", "v.json");
+    const ParamsLoad deep =
+        parse_params("{\"geometry\": {\"wheel_radius\": " + nested(depth) + "}}", "v.json");
     REQUIRE(deep.diagnostics.size() == 1);
     CHECK(deep.diagnostics[0].message == "JSON nested deeper than 64 levels (the limit)");
     CHECK(deep.diagnostics[0].column == 30 + 63);  // the 63rd '[' opens level 65
