@@ -105,6 +105,7 @@ BenchManifest make_manifest(const BenchInputs& inputs, const std::vector<std::st
   m.controllers = controllers;
   m.mu = mu;
   m.shard = shard;
+  if (inputs.integrator) m.integrator = std::string(sim::name_of(*inputs.integrator));
   return m;
 }
 
@@ -119,6 +120,7 @@ std::string manifest_json(const BenchManifest& m) {
   j["controllers"] = m.controllers;
   j["mu"] = m.mu;
   j["shard"] = m.shard.empty() ? Json(nullptr) : Json(m.shard);
+  j["integrator"] = m.integrator.empty() ? Json(nullptr) : Json(m.integrator);
   if (!m.merged_from.empty()) j["merged_from"] = m.merged_from;
   return j.dump(2) + "\n";
 }
@@ -155,6 +157,9 @@ std::optional<BenchManifest> read_manifest(const std::filesystem::path& director
     m.controllers = j.at("controllers").get<std::vector<std::string>>();
     m.mu = j.at("mu").get<std::vector<double>>();
     if (!j.at("shard").is_null()) m.shard = j.at("shard").get<std::string>();
+    // Absent in manifests written before bench had --integrator: each world kept its own.
+    if (j.contains("integrator") && !j.at("integrator").is_null())
+      m.integrator = j.at("integrator").get<std::string>();
   } catch (const std::exception& e) {
     // nlohmann's "[json.exception.out_of_range.403] " prefix is for programmers, not users.
     std::string what = e.what();

@@ -61,7 +61,7 @@ int run_merge(const MergeOptions& o) {
       const BenchManifest& first = manifests.front();
       const char* what =
           manifest->suite_fingerprint != first.suite_fingerprint ? "another suite (or another version of it)"
-          : manifest->inputs_fingerprint != first.inputs_fingerprint ? "another rulebase, vehicle or engine"
+          : manifest->inputs_fingerprint != first.inputs_fingerprint ? "another rulebase, vehicle, engine or integrator"
                                                                      : nullptr;
       if (what) {
         std::cerr << (std::filesystem::path(input) / "bench.json").string() << ": error: made from " << what
@@ -105,7 +105,7 @@ int run_merge(const MergeOptions& o) {
   std::unique_ptr<BenchInputs> inputs;
   {
     std::ostringstream quiet;
-    inputs = load_bench_inputs(first.suite_path, first.rulebase_path, first.engine, quiet);
+    inputs = load_bench_inputs(first.suite_path, first.rulebase_path, first.engine, quiet, first.integrator);
     if (inputs &&
         make_manifest(*inputs, first.controllers, first.mu, "").suite_fingerprint != first.suite_fingerprint)
       inputs.reset();  // the suite file changed since

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -239,4 +240,37 @@ TEST_CASE("bench: bad flags are usage errors, a bad suite names the line and col
   const auto merge = run_fuzzynav({"bench-merge", (suite).string(), "--out", out.string()});
   CHECK(merge.exit_code == 1);
   CHECK(merge.err.find("is not the output of fuzzynav bench") != std::string::npos);
+}
+
+// --integrator applies to every run, is kept in bench.json, and bench-merge rebuilds the same
+// inputs from it (before, a merge of such runs found "not available as it was" and lost the
+// completeness check and the report's traces).
+TEST_CASE("bench: --integrator reaches every run and survives bench-merge", "[cli][bench]") {
+  const fs::path euler = scratch("integrator_default"), rk4 = scratch("integrator_rk4"),
+                 merged = scratch("integrator_merged");
+  REQUIRE(bench(euler, {"--quiet"}).exit_code == 0);
+  REQUIRE(bench(rk4, {"--integrator", "rk4", "--quiet"}).exit_code == 0);
+  const auto manifest = nlohmann::json::parse(slurp(rk4 / "bench.json"));
+  CHECK(manifest.at("integrator") == "rk4");
+  CHECK(nlohmann::json::parse(slurp(euler / "bench.json")).at("integrator").is_null());
+
+  const std::vector<std::string> default_runs = lines_of(slurp(euler / "runs.jsonl"));
+  const std::vector<std::string> rk4_runs = lines_of(slurp(rk4 / "runs.jsonl"));
+  REQUIRE(rk4_runs.size() == default_runs.size());
+  int differing = 0;
+  for (std::size_t i = 0; i < rk4_runs.size(); ++i) {
+    const auto a = nlohmann::json::parse(default_runs[i]), b = nlohmann::json::parse(rk4_runs[i]);
+    CHECK(b.at("integrator") == "rk4");
+    CHECK(a.at("integrator") != "rk4");  // the tiny suite's worlds keep the vehicle's default
+    // Another integrator gives other trajectories: the paths differ beyond rounding.
+    if (std::abs(a.at("path_length_m").get<double>() - b.at("path_length_m").get<double>()) > 1e-9) ++differing;
+  }
+  CHECK(differing > 0);
+
+  const auto m = run_fuzzynav({"bench-merge", rk4.string(), "--out", merged.string()});
+  INFO(m.err);
+  REQUIRE(m.exit_code == 0);
+  CHECK(m.err.find("is not available as it was") == std::string::npos);
+  CHECK(comparable_runs(merged) == comparable_runs(rk4));
+  CHECK(nlohmann::json::parse(slurp(merged / "bench.json")).at("integrator") == "rk4");
 }
