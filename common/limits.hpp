@@ -7,7 +7,7 @@
 
 namespace fuzzynav::common {
 
-// Text files a user writes by hand: rulebases (dsl::kMaxFileBytes has the same value), vehicle
+// Text files a user writes by hand: rulebases (dsl::kMaxFileBytes is this), vehicle
 // files, test-mf expectations, suites, bench manifests (bench.json). A few kilobytes in practice.
 inline constexpr std::size_t kMaxTextFileBytes = 16u << 20;  // 16 MiB
 

@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "common/limits.hpp"
 #include "dsl/diagnostic.hpp"
 #include "fuzzy_engine/model.hpp"
 
@@ -29,7 +30,7 @@ std::string_view name_of(Format format);       // "FLL", "JSON", "FIS"
 
 // Limits on what a reader accepts; beyond them it reports one diagnostic instead of working
 // (and, for the error count, stops reporting).
-inline constexpr std::size_t kMaxFileBytes = 16u << 20;   // 16 MiB
+inline constexpr std::size_t kMaxFileBytes = common::kMaxTextFileBytes;  // 16 MiB
 inline constexpr std::size_t kMaxLineBytes = 64u << 10;   // 64 KiB per line (FLL, .fis)
 inline constexpr std::size_t kMaxRuleBytes = 64u << 10;   // one rule text (also in JSON)
 inline constexpr std::size_t kMaxErrors = 50;             // errors reported per file
