@@ -11,7 +11,7 @@ BUILD_DIR_fuzz := build-fuzz
 BUILD_DIR := $(BUILD_DIR_$(PRESET))
 FUZZYNAV := $(BUILD_DIR)/bin/fuzzynav
 
-.PHONY: all deps configure build test demo bench format clean fuzz
+.PHONY: format-check all deps configure build test demo bench format clean fuzz
 
 all: build
 
@@ -42,9 +42,16 @@ fuzz: deps
 	@cmake --build --preset fuzz -j $(JOBS)
 	@FUZZ_JOBS=$(FUZZ_JOBS) fuzz/run-fuzzers $(BUILD_DIR_fuzz) $(FUZZ_SECONDS)
 
+SOURCE_DIRS = apps bench common control dsl fuzz fuzzy_engine report sim tests vehicle
+
 format:
-	@find apps bench control dsl fuzz fuzzy_engine report sim tests vehicle \
-	  \( -name '*.cpp' -o -name '*.hpp' \) -print0 | xargs -0 clang-format -i
+	@find $(SOURCE_DIRS) \( -name '*.cpp' -o -name '*.hpp' \) -print0 | xargs -0 clang-format -i
+
+# Fails (and lists the files) when a source does not follow .clang-format; `make format` fixes it.
+format-check:
+	@bad=$$(find $(SOURCE_DIRS) \( -name '*.cpp' -o -name '*.hpp' \) | sort | while read -r f; do \
+	  clang-format --dry-run -Werror "$$f" >/dev/null 2>&1 || echo "  $$f"; done); \
+	if [ -n "$$bad" ]; then echo "not formatted as .clang-format says (run: make format):"; echo "$$bad"; exit 1; fi
 
 clean:
 	@rm -rf build build-debug build-asan build-fuzz

@@ -53,7 +53,7 @@ struct BenchManifest {
   std::string engine;
   std::vector<std::string> controllers;
   std::vector<double> mu;
-  std::string shard;  // "K/N", empty for a whole suite
+  std::string shard;       // "K/N", empty for a whole suite
   std::string integrator;  // bench --integrator, empty when each world kept its own
   std::vector<std::string> merged_from;
 };

@@ -59,10 +59,11 @@ int run_merge(const MergeOptions& o) {
     }
     if (!manifests.empty()) {
       const BenchManifest& first = manifests.front();
-      const char* what =
-          manifest->suite_fingerprint != first.suite_fingerprint ? "another suite (or another version of it)"
-          : manifest->inputs_fingerprint != first.inputs_fingerprint ? "another rulebase, vehicle, engine or integrator"
-                                                                     : nullptr;
+      const char* what = manifest->suite_fingerprint != first.suite_fingerprint
+                             ? "another suite (or another version of it)"
+                         : manifest->inputs_fingerprint != first.inputs_fingerprint
+                             ? "another rulebase, vehicle, engine or integrator"
+                             : nullptr;
       if (what) {
         std::cerr << (std::filesystem::path(input) / "bench.json").string() << ": error: made from " << what
                   << " than " << o.inputs.front() << ": these runs do not belong together\n";
@@ -161,12 +162,15 @@ const CommandRegistration registration{Command{
       auto o = std::make_shared<MergeOptions>();
       sub.add_option("dirs", o->inputs, "Output directories of fuzzynav bench (e.g. one per --shard)")
           ->required();
-      add_output_option(sub, o->out, "The merged directory: runs.jsonl, summary.json, summary.md, report.html")
+      add_output_option(sub, o->out,
+                        "The merged directory: runs.jsonl, summary.json, summary.md, report.html")
           ->required();
       sub.add_option("--worst", o->worst, "Worst worlds shown with their traces in report.html (default 6)")
           ->check(whole_number());
-      sub.add_option("--jobs", o->jobs, "Threads for re-running the worst worlds' traces 1 to 1024 (default: all cores)")
-          ->check(whole_number())->check(CLI::Range(1u, 1024u));
+      sub.add_option("--jobs", o->jobs,
+                     "Threads for re-running the worst worlds' traces 1 to 1024 (default: all cores)")
+          ->check(whole_number())
+          ->check(CLI::Range(1u, 1024u));
       return [o] { return run_merge(*o); };
     }}};
 

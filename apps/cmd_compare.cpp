@@ -274,7 +274,8 @@ const CommandRegistration registration{Command{
       sub.add_option("--rulebase", o->overrides.rulebase, "Rulebase file (default: the scenario's)");
       sub.add_option("--engine", o->overrides.engine,
                      "Fuzzy engine: native or fuzzylite (default: the scenario's)");
-      sub.add_option("--integrator", o->overrides.integrator, integrator_help() + " (default: the scenario's)");
+      sub.add_option("--integrator", o->overrides.integrator,
+                     integrator_help() + " (default: the scenario's)");
       add_output_option(sub, o->out, "Output directory: comparison.json, report.html, kinematic/, dynamic/")
           ->required();
       sub.add_flag("--json", o->json, "Print comparison.json to stdout instead of the table");

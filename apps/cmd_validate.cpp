@@ -147,10 +147,11 @@ Runner setup_validate(CLI::App& sub) {
       "yawrate=-yawrate\" (default: the rulebase's properties.mirror)"));
   coverage_only.push_back(sub.add_option("--samples", options->coverage_options.samples,
                                          "Coverage: quasi-random samples (default 1000000)")
-                                  ->check(whole_number()));
-  coverage_only.push_back(sub.add_option("--seed", options->coverage_options.seed,
-                                         "Coverage: seed of the sample sequence, a whole number >= 0 (default 1)")
-                                  ->check(whole_number()));
+                              ->check(whole_number()));
+  coverage_only.push_back(
+      sub.add_option("--seed", options->coverage_options.seed,
+                     "Coverage: seed of the sample sequence, a whole number >= 0 (default 1)")
+          ->check(whole_number()));
   coverage_only.push_back(
       sub.add_option("--budget", options->coverage_options.box_budget,
                      "Coverage: box evaluations the exact part may spend (default 300000)")

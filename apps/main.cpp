@@ -41,8 +41,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("fuzzynav ") + kVersion);
   app.require_subcommand(1);
   app.fallthrough(false);
-  app.footer("Exit status: 0 success, 1 invalid input or failed check, 2 usage error.\n"
-             "Run `fuzzynav COMMAND --help` for the options of a command.");
+  app.footer(
+      "Exit status: 0 success, 1 invalid input or failed check, 2 usage error.\n"
+      "Run `fuzzynav COMMAND --help` for the options of a command.");
 
   std::map<const CLI::App*, Runner> runners;
   for (const Command& command : registered_commands()) {

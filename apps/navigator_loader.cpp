@@ -48,8 +48,8 @@ std::optional<LoadedNavigator> load_navigator(const NavigatorSources& sources, s
     err << dsl::format(d);
     return std::nullopt;
   } catch (const std::exception& e) {
-    err << n.rulebase.path << ": error: the " << n.engine << " engine cannot evaluate this rulebase: " << e.what()
-        << "\n";
+    err << n.rulebase.path << ": error: the " << n.engine
+        << " engine cannot evaluate this rulebase: " << e.what() << "\n";
     return std::nullopt;
   }
   return n;

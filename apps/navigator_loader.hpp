@@ -18,9 +18,9 @@ namespace fuzzynav::app {
 struct NavigatorSources {
   std::string origin;       // the scenario or suite file, named when it names no rulebase
   std::string origin_kind;  // "scenario" or "suite"
-  std::string vehicle;    // vehicle file; empty: the built-in Table A1
-  std::string rulebase;   // rulebase file; empty is an error naming `origin`
-  std::string engine;     // "native" or "fuzzylite"; empty: native
+  std::string vehicle;      // vehicle file; empty: the built-in Table A1
+  std::string rulebase;     // rulebase file; empty is an error naming `origin`
+  std::string engine;       // "native" or "fuzzylite"; empty: native
 };
 
 struct LoadedNavigator {

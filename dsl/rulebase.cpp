@@ -57,13 +57,14 @@ namespace {
 // an engine samples its output terms (terms x resolution doubles each).
 void check_limits(const fuzzy::EngineModel& model, detail::DiagnosticList& diagnostics) {
   const auto too_many = [&](const std::string& what, std::size_t count, std::size_t limit) {
-    diagnostics.error({}, "the rulebase has " + std::to_string(count) + " " + what + ", more than the limit of " +
-                              std::to_string(limit) + " (docs/reliability.md)");
+    diagnostics.error({}, "the rulebase has " + std::to_string(count) + " " + what +
+                              ", more than the limit of " + std::to_string(limit) + " (docs/reliability.md)");
   };
   const std::size_t variables = model.inputs.size() + model.outputs.size();
   if (variables > kMaxVariables) too_many("variables", variables, kMaxVariables);
   const auto check_terms = [&](const std::string& name, std::size_t terms) {
-    if (terms > kMaxTermsPerVariable) too_many("terms in variable '" + name + "'", terms, kMaxTermsPerVariable);
+    if (terms > kMaxTermsPerVariable)
+      too_many("terms in variable '" + name + "'", terms, kMaxTermsPerVariable);
   };
   for (const auto& in : model.inputs) check_terms(in.name, in.terms.size());
   std::size_t sampled = 0;
@@ -74,9 +75,9 @@ void check_limits(const fuzzy::EngineModel& model, detail::DiagnosticList& diagn
       continue;  // only the integral defuzzifiers sample
     const int resolution = out.defuzzifier->resolution;
     if (resolution > kMaxResolution)
-      diagnostics.error({}, "output '" + out.name + "': the defuzzifier's resolution " + std::to_string(resolution) +
-                                " is more than the limit of " + std::to_string(kMaxResolution) +
-                                " (docs/reliability.md)");
+      diagnostics.error({}, "output '" + out.name + "': the defuzzifier's resolution " +
+                                std::to_string(resolution) + " is more than the limit of " +
+                                std::to_string(kMaxResolution) + " (docs/reliability.md)");
     else if (resolution > 0)
       sampled += out.terms.size() * static_cast<std::size_t>(resolution);
   }

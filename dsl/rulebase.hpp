@@ -31,17 +31,17 @@ std::string_view name_of(Format format);       // "FLL", "JSON", "FIS"
 // Limits on what a reader accepts; beyond them it reports one diagnostic instead of working
 // (and, for the error count, stops reporting).
 inline constexpr std::size_t kMaxFileBytes = common::kMaxTextFileBytes;  // 16 MiB
-inline constexpr std::size_t kMaxLineBytes = 64u << 10;   // 64 KiB per line (FLL, .fis)
-inline constexpr std::size_t kMaxRuleBytes = 64u << 10;   // one rule text (also in JSON)
-inline constexpr std::size_t kMaxErrors = 50;             // errors reported per file
+inline constexpr std::size_t kMaxLineBytes = 64u << 10;                  // 64 KiB per line (FLL, .fis)
+inline constexpr std::size_t kMaxRuleBytes = 64u << 10;                  // one rule text (also in JSON)
+inline constexpr std::size_t kMaxErrors = 50;                            // errors reported per file
 // Counts a rulebase may hold (docs/reliability.md): beyond them the reader reports an error
 // and returns no model, so no engine is built from it. The paper's navigator has 8 variables,
 // 35 terms, 13 rules and resolution 100. The sampled values bound the engine's memory (each
 // integral output keeps terms x resolution doubles: 10^7 are 80 MB).
-inline constexpr std::size_t kMaxVariables = 1000;          // inputs + outputs
+inline constexpr std::size_t kMaxVariables = 1000;  // inputs + outputs
 inline constexpr std::size_t kMaxTermsPerVariable = 1000;
-inline constexpr std::size_t kMaxRules = 100'000;           // over all rule blocks
-inline constexpr int kMaxResolution = 1'000'000;            // of an integral defuzzifier
+inline constexpr std::size_t kMaxRules = 100'000;             // over all rule blocks
+inline constexpr int kMaxResolution = 1'000'000;              // of an integral defuzzifier
 inline constexpr std::size_t kMaxSampledValues = 10'000'000;  // sum over outputs of terms x resolution
 
 struct LoadResult {

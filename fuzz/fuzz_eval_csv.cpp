@@ -28,8 +28,8 @@ namespace {
 const fuzzynav::app::LoadedRulebase& rulebase() {
   static const fuzzynav::app::LoadedRulebase loaded = [] {
     std::ostringstream err;
-    auto r = fuzzynav::app::load_rulebase_or_report(std::string(FUZZYNAV_SOURCE_DIR) + "/rulebases/rodic_mester.fll",
-                                                    err);
+    auto r = fuzzynav::app::load_rulebase_or_report(
+        std::string(FUZZYNAV_SOURCE_DIR) + "/rulebases/rodic_mester.fll", err);
     if (!r) {
       std::fputs(err.str().c_str(), stderr);
       std::abort();
@@ -41,9 +41,9 @@ const fuzzynav::app::LoadedRulebase& rulebase() {
 
 // The file run_csv reads: one per process, removed at exit.
 struct TemporaryCsv {
-  std::string path = (std::filesystem::temp_directory_path() /
-                      ("fuzzynav-fuzz-csv-" + std::to_string(::getpid()) + ".csv"))
-                         .string();
+  std::string path =
+      (std::filesystem::temp_directory_path() / ("fuzzynav-fuzz-csv-" + std::to_string(::getpid()) + ".csv"))
+          .string();
   ~TemporaryCsv() {
     std::error_code ignored;
     std::filesystem::remove(path, ignored);

@@ -117,7 +117,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text = fuzz::as_text(data, size);
   const sim::ScenarioLoad loaded = sim::parse_scenario(text, kFile, kBase);
   fuzz::check_diagnostics(loaded.diagnostics, kFile, text, loaded.scenario.has_value());
-  for (const dsl::Diagnostic& d : loaded.diagnostics) FUZZ_CHECK_MSG(!d.json_path.empty() || d.line > 0, dsl::format(d));
+  for (const dsl::Diagnostic& d : loaded.diagnostics)
+    FUZZ_CHECK_MSG(!d.json_path.empty() || d.line > 0, dsl::format(d));
   if (!loaded.scenario) return 0;
 
   // --dump-scenario's text reads back, and writing that gives the same text.

@@ -25,8 +25,9 @@ void check_diagnostics(std::span<const dsl::Diagnostic> diagnostics, std::string
     FUZZ_CHECK_MSG(!d.message.empty(), dsl::format(d));
     // Messages are prose: never a parser's mangled C++ type name (X3 names an unnamed parser
     // so, e.g. "N5boost6spirit2x34plus..."), unless the input itself says "boost".
-    FUZZ_CHECK_MSG(text.find("boost") != std::string_view::npos || d.message.find("boost") == std::string::npos,
-                   dsl::format(d));
+    FUZZ_CHECK_MSG(
+        text.find("boost") != std::string_view::npos || d.message.find("boost") == std::string::npos,
+        dsl::format(d));
     FUZZ_CHECK_MSG(d.line >= 0 && d.line <= lines, dsl::format(d));
     FUZZ_CHECK_MSG(d.column >= 0, dsl::format(d));
     const std::string shown = dsl::format(d);

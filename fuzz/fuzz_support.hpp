@@ -22,13 +22,14 @@ inline std::string_view as_text(const std::uint8_t* data, std::size_t size) {
 }
 
 // Prints which invariant failed and aborts (a crash for libFuzzer and for the replay driver).
-[[noreturn]] void invariant_failed(const char* condition, const char* file, int line, std::string_view detail);
+[[noreturn]] void invariant_failed(const char* condition, const char* file, int line,
+                                   std::string_view detail);
 
-#define FUZZ_CHECK(condition)                                                             \
-  ((condition) ? static_cast<void>(0)                                                     \
+#define FUZZ_CHECK(condition)         \
+  ((condition) ? static_cast<void>(0) \
                : ::fuzzynav::fuzz::invariant_failed(#condition, __FILE__, __LINE__, {}))
-#define FUZZ_CHECK_MSG(condition, detail)                                                 \
-  ((condition) ? static_cast<void>(0)                                                     \
+#define FUZZ_CHECK_MSG(condition, detail) \
+  ((condition) ? static_cast<void>(0)     \
                : ::fuzzynav::fuzz::invariant_failed(#condition, __FILE__, __LINE__, (detail)))
 
 // What every reader promises about its diagnostics on any input: each names `file`, has a

@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
     std::error_code error;
     if (fs::is_directory(arg, error)) {
       for (const auto& entry : fs::directory_iterator(arg))
-        if (entry.is_regular_file() && entry.path().filename().string().front() != '.') files.push_back(entry.path());
+        if (entry.is_regular_file() && entry.path().filename().string().front() != '.')
+          files.push_back(entry.path());
     } else if (fs::is_regular_file(arg, error)) {
       files.push_back(arg);
     } else {

@@ -27,8 +27,8 @@ inline void fuzz_rulebase(const std::uint8_t* data, std::size_t size, dsl::Forma
     }
     const std::string again_file = std::string("again") + std::string(dsl::extension_of(target));
     const dsl::LoadResult again = dsl::parse_rulebase(*written.text, target, again_file);
-    FUZZ_CHECK_MSG(again.model.has_value(), "written:\n" + *written.text + "\nread back:\n" +
-                                                dsl::format(again.diagnostics));
+    FUZZ_CHECK_MSG(again.model.has_value(),
+                   "written:\n" + *written.text + "\nread back:\n" + dsl::format(again.diagnostics));
   }
 }
 

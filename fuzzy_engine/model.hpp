@@ -22,33 +22,73 @@ namespace fuzzynav::fuzzy {
 // Parameter names and order are fuzzylite's; `height` scales the membership (FLL's optional
 // trailing parameter, default 1).
 
-struct Bell { double center, width, slope, height = 1.0; };
-struct Binary { double start, direction, height = 1.0; };
-struct Concave { double inflection, end, height = 1.0; };
-struct Constant { double value; };
-struct Cosine { double center, width, height = 1.0; };
-struct Discrete { std::vector<std::pair<double, double>> points; double height = 1.0; };
-struct Gaussian { double mean, standard_deviation, height = 1.0; };
-struct GaussianProduct { double mean_a, standard_deviation_a, mean_b, standard_deviation_b, height = 1.0; };
+struct Bell {
+  double center, width, slope, height = 1.0;
+};
+struct Binary {
+  double start, direction, height = 1.0;
+};
+struct Concave {
+  double inflection, end, height = 1.0;
+};
+struct Constant {
+  double value;
+};
+struct Cosine {
+  double center, width, height = 1.0;
+};
+struct Discrete {
+  std::vector<std::pair<double, double>> points;
+  double height = 1.0;
+};
+struct Gaussian {
+  double mean, standard_deviation, height = 1.0;
+};
+struct GaussianProduct {
+  double mean_a, standard_deviation_a, mean_b, standard_deviation_b, height = 1.0;
+};
 // Linear (Takagi-Sugeno): coefficients[i] * input_i summed over the engine's input variables,
 // plus an optional constant as the last coefficient (size == inputs or inputs + 1).
-struct Linear { std::vector<double> coefficients; };
-struct PiShape { double bottom_left, top_left, top_right, bottom_right, height = 1.0; };
-struct Ramp { double start, end, height = 1.0; };
-struct Rectangle { double start, end, height = 1.0; };
-struct Sigmoid { double inflection, slope, height = 1.0; };
-struct SigmoidDifference { double left, rising, falling, right, height = 1.0; };
-struct SigmoidProduct { double left, rising, falling, right, height = 1.0; };
-struct Spike { double center, width, height = 1.0; };
-struct SShape { double start, end, height = 1.0; };
-struct Trapezoid { double vertex_a, vertex_b, vertex_c, vertex_d, height = 1.0; };
-struct Triangle { double vertex_a, vertex_b, vertex_c, height = 1.0; };
-struct ZShape { double start, end, height = 1.0; };
+struct Linear {
+  std::vector<double> coefficients;
+};
+struct PiShape {
+  double bottom_left, top_left, top_right, bottom_right, height = 1.0;
+};
+struct Ramp {
+  double start, end, height = 1.0;
+};
+struct Rectangle {
+  double start, end, height = 1.0;
+};
+struct Sigmoid {
+  double inflection, slope, height = 1.0;
+};
+struct SigmoidDifference {
+  double left, rising, falling, right, height = 1.0;
+};
+struct SigmoidProduct {
+  double left, rising, falling, right, height = 1.0;
+};
+struct Spike {
+  double center, width, height = 1.0;
+};
+struct SShape {
+  double start, end, height = 1.0;
+};
+struct Trapezoid {
+  double vertex_a, vertex_b, vertex_c, vertex_d, height = 1.0;
+};
+struct Triangle {
+  double vertex_a, vertex_b, vertex_c, height = 1.0;
+};
+struct ZShape {
+  double start, end, height = 1.0;
+};
 
-using TermShape = std::variant<Bell, Binary, Concave, Constant, Cosine, Discrete, Gaussian,
-                               GaussianProduct, Linear, PiShape, Ramp, Rectangle, Sigmoid,
-                               SigmoidDifference, SigmoidProduct, Spike, SShape, Trapezoid,
-                               Triangle, ZShape>;
+using TermShape = std::variant<Bell, Binary, Concave, Constant, Cosine, Discrete, Gaussian, GaussianProduct,
+                               Linear, PiShape, Ramp, Rectangle, Sigmoid, SigmoidDifference, SigmoidProduct,
+                               Spike, SShape, Trapezoid, Triangle, ZShape>;
 
 struct Term {
   std::string name;
@@ -59,13 +99,25 @@ struct Term {
 // Operators. An absent operator (FLL `none`, or the setting left out) is std::nullopt.
 
 enum class TNorm {
-  Minimum, AlgebraicProduct, BoundedDifference, DrasticProduct, EinsteinProduct,
-  HamacherProduct, NilpotentMinimum
+  Minimum,
+  AlgebraicProduct,
+  BoundedDifference,
+  DrasticProduct,
+  EinsteinProduct,
+  HamacherProduct,
+  NilpotentMinimum
 };
 
 enum class SNorm {
-  Maximum, AlgebraicSum, BoundedSum, DrasticSum, EinsteinSum, HamacherSum, NilpotentMaximum,
-  NormalizedSum, UnboundedSum
+  Maximum,
+  AlgebraicSum,
+  BoundedSum,
+  DrasticSum,
+  EinsteinSum,
+  HamacherSum,
+  NilpotentMaximum,
+  NormalizedSum,
+  UnboundedSum
 };
 
 // Hedges, applied to a membership degree. In a proposition `x is h1 h2 TERM` the hedge next to
@@ -83,7 +135,13 @@ struct Activation {
 };
 
 enum class DefuzzifierKind {
-  Centroid, Bisector, LargestOfMaximum, MeanOfMaximum, SmallestOfMaximum, WeightedAverage, WeightedSum
+  Centroid,
+  Bisector,
+  LargestOfMaximum,
+  MeanOfMaximum,
+  SmallestOfMaximum,
+  WeightedAverage,
+  WeightedSum
 };
 // For WeightedAverage/WeightedSum, as in fuzzylite 6 (`WeightedAverage TakagiSugeno`).
 enum class WeightedType { Automatic, TakagiSugeno, Tsukamoto };
@@ -113,12 +171,12 @@ struct OutputVariable {
   bool enabled = true;
   double minimum = -std::numeric_limits<double>::infinity();
   double maximum = std::numeric_limits<double>::infinity();
-  bool lock_range = false;       // clamp the defuzzified value into [minimum, maximum]
+  bool lock_range = false;  // clamp the defuzzified value into [minimum, maximum]
   std::vector<Term> terms;
   std::optional<SNorm> aggregation;
   std::optional<Defuzzifier> defuzzifier;
   double default_value = std::numeric_limits<double>::quiet_NaN();  // when no rule fires
-  bool lock_previous = false;    // keep the previous value instead of the default
+  bool lock_previous = false;  // keep the previous value instead of the default
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -141,10 +199,10 @@ struct AntecedentNode {
 };
 
 struct Rule {
-  std::string text;                       // the rule as written (for traces and messages)
-  std::vector<Proposition> propositions;  // antecedent propositions, over input variables
-  std::vector<AntecedentNode> antecedent; // postfix program over `propositions`
-  std::vector<Proposition> consequents;   // over output variables; joined by `and`
+  std::string text;                        // the rule as written (for traces and messages)
+  std::vector<Proposition> propositions;   // antecedent propositions, over input variables
+  std::vector<AntecedentNode> antecedent;  // postfix program over `propositions`
+  std::vector<Proposition> consequents;    // over output variables; joined by `and`
   double weight = 1.0;
   bool enabled = true;
 };

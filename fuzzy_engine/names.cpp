@@ -68,11 +68,16 @@ constexpr std::array<std::pair<std::string_view, Comparison>, 6> kComparisons{{
 }};
 // In TermShape's alternative order.
 constexpr std::array<std::string_view, std::variant_size_v<TermShape>> kTermTypes{
-    "Bell"sv,      "Binary"sv,          "Concave"sv,        "Constant"sv, "Cosine"sv,
-    "Discrete"sv,  "Gaussian"sv,        "GaussianProduct"sv, "Linear"sv,  "PiShape"sv,
-    "Ramp"sv,      "Rectangle"sv,       "Sigmoid"sv,        "SigmoidDifference"sv,
-    "SigmoidProduct"sv, "Spike"sv,      "SShape"sv,         "Trapezoid"sv, "Triangle"sv,
-    "ZShape"sv};
+    "Bell"sv,           "Binary"sv,
+    "Concave"sv,        "Constant"sv,
+    "Cosine"sv,         "Discrete"sv,
+    "Gaussian"sv,       "GaussianProduct"sv,
+    "Linear"sv,         "PiShape"sv,
+    "Ramp"sv,           "Rectangle"sv,
+    "Sigmoid"sv,        "SigmoidDifference"sv,
+    "SigmoidProduct"sv, "Spike"sv,
+    "SShape"sv,         "Trapezoid"sv,
+    "Triangle"sv,       "ZShape"sv};
 
 template <typename Enum, std::size_t N>
 std::string_view lookup(const std::array<std::pair<std::string_view, Enum>, N>& table, Enum value) {

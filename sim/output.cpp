@@ -19,8 +19,7 @@ std::filesystem::path temporary_name(const std::filesystem::path& target) {
 AtomicFile::AtomicFile(std::filesystem::path target)
     : target_(std::move(target)), temporary_(temporary_name(target_)) {
   stream_.open(temporary_, std::ios::binary | std::ios::trunc);
-  if (!stream_)
-    throw OutputError("cannot write '" + target_.string() + "': " + std::strerror(errno));
+  if (!stream_) throw OutputError("cannot write '" + target_.string() + "': " + std::strerror(errno));
 }
 
 AtomicFile::~AtomicFile() {
@@ -60,8 +59,8 @@ void ensure_directory(const std::filesystem::path& directory) {
   if (std::filesystem::is_directory(directory, error)) return;
   std::filesystem::create_directories(directory, error);
   if (error || !std::filesystem::is_directory(directory))
-    throw OutputError("cannot create directory '" + directory.string() + "': " +
-                      (error ? error.message() : std::string("a file of that name exists")));
+    throw OutputError("cannot create directory '" + directory.string() +
+                      "': " + (error ? error.message() : std::string("a file of that name exists")));
 }
 
 }  // namespace fuzzynav::sim

@@ -54,7 +54,7 @@ struct Field {
 inline constexpr std::size_t kMaxScenarioFileBytes = 64u << 20;  // 64 MiB
 inline constexpr std::size_t kMaxArrayElements = 200'000;        // points, walls, obstacles, zones
 inline constexpr double kMaxCoordinate = 1.0e6;                  // m
-inline constexpr int kMaxNestingDepth = common::kMaxJsonDepth;  // 64, of JSON arrays and objects
+inline constexpr int kMaxNestingDepth = common::kMaxJsonDepth;   // 64, of JSON arrays and objects
 
 enum class ControllerKind { Kinematic, Dynamic };
 enum class EngineKind { Native, Fuzzylite };

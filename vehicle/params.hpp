@@ -82,7 +82,7 @@ struct Params {
 
   // Integration.
   Integrator integrator = Integrator::semi_implicit_euler;  // 1st order, 4x cheaper than RK4 (docs/model.md)
-  double time_step = 0.001;  // s
+  double time_step = 0.001;                                 // s
 };
 
 // Table A1 with the readings above (identical to scenarios/vehicles/robulab10.json).

@@ -14,7 +14,7 @@
 namespace fuzzynav::vehicle {
 
 struct ParamsLoad {
-  std::optional<Params> params;              // set only when there is no error
+  std::optional<Params> params;                 // set only when there is no error
   std::vector<common::Diagnostic> diagnostics;  // errors name the file, line, column and JSON path
   bool ok() const { return params.has_value(); }
 };

@@ -444,8 +444,9 @@ class FisReader {
         // Out of range before the cast: a double beyond long long's range makes it undefined.
         if (std::abs(n.value) > static_cast<double>(mf_count)) {
           if (v.terms.size() == mf_count)
-            d_.error(at(token), "index " + token.text + " of '" + v.name.value + "' is out of range (it has " +
-                                    std::to_string(mf_count) + " membership functions)");
+            d_.error(at(token), "index " + token.text + " of '" + v.name.value +
+                                    "' is out of range (it has " + std::to_string(mf_count) +
+                                    " membership functions)");
           ok = false;
           return;
         }

@@ -117,8 +117,9 @@ const auto tokens_property_def = lexeme[tokens_keys >> !key_char] >> ':' > *toke
 const auto unknown_property_def = key >> ':' > text;
 const auto bad_line_def = nonempty_text[set_bad_line{}];
 // `#@key: value` alone on its line (not skipped as a comment: no pre-skip before `#@`)
-const auto directive_def = x3::omit[x3::no_skip[*ascii_blank >> lit("#@") >> &(+key_char >> *ascii_blank >> ':')]] > key >
-                           ':' > directive_text;
+const auto directive_def =
+    x3::omit[x3::no_skip[*ascii_blank >> lit("#@") >> &(+key_char >> *ascii_blank >> ':')]] > key > ':' >
+    directive_text;
 
 const auto line_def = section_header | text_property | term_property | tokens_property | unknown_property |
                       bad_line | x3::attr(fll_ast::Nothing{});

@@ -51,7 +51,8 @@ struct disjunction_class : x3::annotate_on_success {};
 struct rule_class : x3::annotate_on_success, report_and_fail {};
 
 const x3::rule<class name_class, rule_ast::Word> name = "a variable name";
-const x3::rule<class hedge_or_term_class, rule_ast::Word> hedge_or_term = "a term (or hedges and a term) after 'is'";
+const x3::rule<class hedge_or_term_class, rule_ast::Word> hedge_or_term =
+    "a term (or hedges and a term) after 'is'";
 // Named, so that a missing term reads as prose (an unnamed `+hedge_or_term` would be reported
 // by its mangled C++ type name).
 const x3::rule<class hedges_and_term_class, std::vector<rule_ast::Word>> hedges_and_term =
@@ -104,8 +105,8 @@ const auto consequents_def = proposition >> *(keyword("and") > consequent);
 const auto rule_def = if_keyword > disjunction > then_keyword > consequents >
                       -(keyword("with") > weight) > end_of_rule;
 
-BOOST_SPIRIT_DEFINE(name, hedge_or_term, hedges_and_term, and_word, or_word, weight, if_keyword, is_keyword, then_keyword,
-                    close_parenthesis, end_of_rule, proposition, operand, and_operand, conjunction, or_operand,
-                    disjunction, consequents, consequent, rule)
+BOOST_SPIRIT_DEFINE(name, hedge_or_term, hedges_and_term, and_word, or_word, weight, if_keyword, is_keyword,
+                    then_keyword, close_parenthesis, end_of_rule, proposition, operand, and_operand,
+                    conjunction, or_operand, disjunction, consequents, consequent, rule)
 
 }  // namespace fuzzynav::dsl::detail::rule_parser

@@ -14,7 +14,8 @@ namespace fuzzynav::test {
 std::string fuzzynav_path() { return FUZZYNAV_PROGRAM; }
 std::string source_dir() { return FUZZYNAV_SOURCE_DIR; }
 
-RunResult run_fuzzynav(const std::vector<std::string>& args, const std::string& input, const std::string& cwd) {
+RunResult run_fuzzynav(const std::vector<std::string>& args, const std::string& input,
+                       const std::string& cwd) {
   int in_pipe[2], out_pipe[2], err_pipe[2];
   if (pipe(in_pipe) || pipe(out_pipe) || pipe(err_pipe)) throw std::runtime_error("pipe failed");
   const std::string program = fuzzynav_path();
@@ -83,8 +84,7 @@ RunResult run_fuzzynav(const std::vector<std::string>& args, const std::string& 
   }
   if (in_fd >= 0) close(in_fd);
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
   if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
   return result;

@@ -7,10 +7,10 @@
 namespace fuzzynav::test {
 
 struct RunResult {
-  int exit_code = -1;   // the exit status, or -1 when killed by a signal
-  int signal = 0;       // the terminating signal, 0 if it exited
-  std::string out;      // stdout
-  std::string err;      // stderr
+  int exit_code = -1;  // the exit status, or -1 when killed by a signal
+  int signal = 0;      // the terminating signal, 0 if it exited
+  std::string out;     // stdout
+  std::string err;     // stderr
 };
 
 // Runs build/bin/fuzzynav with `args` (no shell), optionally feeding `input` on stdin, in the

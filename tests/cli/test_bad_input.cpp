@@ -26,8 +26,8 @@
 #include "run.hpp"
 
 namespace fs = std::filesystem;
-using fuzzynav::test::RunResult;
 using fuzzynav::test::run_fuzzynav;
+using fuzzynav::test::RunResult;
 using fuzzynav::test::source_dir;
 
 namespace {
@@ -45,8 +45,8 @@ const std::string kVehicle = "scenarios/vehicles/robulab10.json";
 const std::string kScenario = "scenarios/paper_s_bend_low_mu.json";
 const std::string kExpectations = "rulebases/rodic_mester.expect.json";
 const std::string kSuite = "scenarios/suites/smoke.json";
-const std::vector<std::string> kInputs = {"course=0",         "proximityFwd=3", "proximityBck=3",
-                                          "proximityRgt=3",   "proximityLft=3", "motion=0.5"};
+const std::vector<std::string> kInputs = {"course=0",       "proximityFwd=3", "proximityBck=3",
+                                          "proximityRgt=3", "proximityLft=3", "motion=0.5"};
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -149,95 +149,204 @@ std::vector<FileCommand> file_commands(const fs::path& work) {
     return path.string();
   };
   return {
-      {"validate", ".fll", kRulebase, kRulebaseLimit,
-       [](const std::string& f, const fs::path&) { return std::vector<std::string>{"validate", f}; }, {}, false},
-      {"validate (JSON)", ".json", "fuzz/seeds/json_rulebase/rodic_mester.json", kRulebaseLimit,
-       [](const std::string& f, const fs::path&) { return std::vector<std::string>{"validate", f}; }, {}, false},
-      {"validate (.fis)", ".fis", "fuzz/seeds/fis/rodic_mester.fis", kRulebaseLimit,
-       [](const std::string& f, const fs::path&) { return std::vector<std::string>{"validate", f}; }, {}, false},
-      {"convert", ".fll", kRulebase, kRulebaseLimit,
+      {"validate",
+       ".fll",
+       kRulebase,
+       kRulebaseLimit,
+       [](const std::string& f, const fs::path&) {
+         return std::vector<std::string>{"validate", f};
+       },
+       {},
+       false},
+      {"validate (JSON)",
+       ".json",
+       "fuzz/seeds/json_rulebase/rodic_mester.json",
+       kRulebaseLimit,
+       [](const std::string& f, const fs::path&) {
+         return std::vector<std::string>{"validate", f};
+       },
+       {},
+       false},
+      {"validate (.fis)",
+       ".fis",
+       "fuzz/seeds/fis/rodic_mester.fis",
+       kRulebaseLimit,
+       [](const std::string& f, const fs::path&) {
+         return std::vector<std::string>{"validate", f};
+       },
+       {},
+       false},
+      {"convert",
+       ".fll",
+       kRulebase,
+       kRulebaseLimit,
        [](const std::string& f, const fs::path& out) {
          return std::vector<std::string>{"convert", f, (out / "converted.json").string()};
        },
-       {"converted.json"}, false},
-      {"eval", ".fll", kRulebase, kRulebaseLimit,
+       {"converted.json"},
+       false},
+      {"eval",
+       ".fll",
+       kRulebase,
+       kRulebaseLimit,
        [](const std::string& f, const fs::path&) {
          std::vector<std::string> a{"eval", f};
          a.insert(a.end(), kInputs.begin(), kInputs.end());
          return a;
        },
-       {}, true},
-      {"eval --csv", ".csv", "fuzz/seeds/eval_csv/header.csv", kCsvLimit,
-       [](const std::string& f, const fs::path&) { return std::vector<std::string>{"eval", kRulebase, "--csv", f}; },
-       {}, true},
-      {"bench-engine", ".fll", kRulebase, kRulebaseLimit,
-       [](const std::string& f, const fs::path&) { return std::vector<std::string>{"bench-engine", f, "--n", "10"}; },
-       {}, true},
-      {"drive", ".json", kVehicle, kVehicleLimit,
-       [](const std::string& f, const fs::path& out) {
-         return std::vector<std::string>{"drive", f, "--wheels", "10,10", "--time", "0.2", "--out", out.string()};
+       {},
+       true},
+      {"eval --csv",
+       ".csv",
+       "fuzz/seeds/eval_csv/header.csv",
+       kCsvLimit,
+       [](const std::string& f, const fs::path&) {
+         return std::vector<std::string>{"eval", kRulebase, "--csv", f};
        },
-       {"trace.csv"}, false},
-      {"run", ".json", kScenario, kScenarioLimit,
-       [](const std::string& f, const fs::path& out) { return std::vector<std::string>{"run", f, "--out", out.string()}; },
-       {"metrics.json", "trace.csv", "scenario.json"}, false},
-      {"run --dump-scenario", ".json", kScenario, kScenarioLimit,
-       [](const std::string& f, const fs::path&) { return std::vector<std::string>{"run", f, "--dump-scenario"}; },
-       {}, true},
-      {"run --rulebase", ".fll", kRulebase, kRulebaseLimit,
+       {},
+       true},
+      {"bench-engine",
+       ".fll",
+       kRulebase,
+       kRulebaseLimit,
+       [](const std::string& f, const fs::path&) {
+         return std::vector<std::string>{"bench-engine", f, "--n", "10"};
+       },
+       {},
+       true},
+      {"drive",
+       ".json",
+       kVehicle,
+       kVehicleLimit,
+       [](const std::string& f, const fs::path& out) {
+         return std::vector<std::string>{"drive",  f,     "--wheels", "10,10",
+                                         "--time", "0.2", "--out",    out.string()};
+       },
+       {"trace.csv"},
+       false},
+      {"run",
+       ".json",
+       kScenario,
+       kScenarioLimit,
+       [](const std::string& f, const fs::path& out) {
+         return std::vector<std::string>{"run", f, "--out", out.string()};
+       },
+       {"metrics.json", "trace.csv", "scenario.json"},
+       false},
+      {"run --dump-scenario",
+       ".json",
+       kScenario,
+       kScenarioLimit,
+       [](const std::string& f, const fs::path&) {
+         return std::vector<std::string>{"run", f, "--dump-scenario"};
+       },
+       {},
+       true},
+      {"run --rulebase",
+       ".fll",
+       kRulebase,
+       kRulebaseLimit,
        [](const std::string& f, const fs::path& out) {
          return std::vector<std::string>{"run", kScenario, "--rulebase", f, "--out", out.string()};
        },
-       {"metrics.json", "trace.csv", "scenario.json"}, false},
-      {"run (the scenario's vehicle)", ".json", kVehicle, kVehicleLimit,
+       {"metrics.json", "trace.csv", "scenario.json"},
+       false},
+      {"run (the scenario's vehicle)",
+       ".json",
+       kVehicle,
+       kVehicleLimit,
        [scenario_with_vehicle](const std::string& f, const fs::path& out) {
          return std::vector<std::string>{"run", scenario_with_vehicle(f), "--out", out.string()};
        },
-       {"metrics.json", "trace.csv", "scenario.json"}, false},
-      {"compare", ".json", kScenario, kScenarioLimit,
+       {"metrics.json", "trace.csv", "scenario.json"},
+       false},
+      {"compare",
+       ".json",
+       kScenario,
+       kScenarioLimit,
        [](const std::string& f, const fs::path& out) {
          return std::vector<std::string>{"compare", f, "--out", out.string()};
        },
-       {"comparison.json", "report.html"}, false},
-      {"compare --rulebase", ".fll", kRulebase, kRulebaseLimit,
+       {"comparison.json", "report.html"},
+       false},
+      {"compare --rulebase",
+       ".fll",
+       kRulebase,
+       kRulebaseLimit,
        [](const std::string& f, const fs::path& out) {
          return std::vector<std::string>{"compare", kScenario, "--rulebase", f, "--out", out.string()};
        },
-       {"comparison.json", "report.html"}, false},
-      {"test-mf (rulebase)", ".fll", kRulebase, kRulebaseLimit,
-       [](const std::string& f, const fs::path&) { return std::vector<std::string>{"test-mf", f, kExpectations}; },
-       {}, true},
-      {"test-mf (expectations)", ".json", kExpectations, kExpectationsLimit,
-       [](const std::string& f, const fs::path&) { return std::vector<std::string>{"test-mf", kRulebase, f}; }, {},
+       {"comparison.json", "report.html"},
+       false},
+      {"test-mf (rulebase)",
+       ".fll",
+       kRulebase,
+       kRulebaseLimit,
+       [](const std::string& f, const fs::path&) {
+         return std::vector<std::string>{"test-mf", f, kExpectations};
+       },
+       {},
        true},
-      {"plot mf", ".fll", kRulebase, kRulebaseLimit,
+      {"test-mf (expectations)",
+       ".json",
+       kExpectations,
+       kExpectationsLimit,
+       [](const std::string& f, const fs::path&) {
+         return std::vector<std::string>{"test-mf", kRulebase, f};
+       },
+       {},
+       true},
+      {"plot mf",
+       ".fll",
+       kRulebase,
+       kRulebaseLimit,
        [](const std::string& f, const fs::path& out) {
          return std::vector<std::string>{"plot", "mf", f, "-o", (out / "mf.svg").string()};
        },
-       {"mf.svg"}, false},
-      {"plot surface", ".fll", kRulebase, kRulebaseLimit,
+       {"mf.svg"},
+       false},
+      {"plot surface",
+       ".fll",
+       kRulebase,
+       kRulebaseLimit,
        [](const std::string& f, const fs::path& out) {
-         return std::vector<std::string>{"plot", "surface", f, "course", "proximityFwd", "speed",
-                                         "-o", (out / "surface.svg").string()};
+         return std::vector<std::string>{"plot",         "surface", f,    "course",
+                                         "proximityFwd", "speed",   "-o", (out / "surface.svg").string()};
        },
-       {"surface.svg"}, false},
-      {"generate --vehicle", ".json", kVehicle, kVehicleLimit,
+       {"surface.svg"},
+       false},
+      {"generate --vehicle",
+       ".json",
+       kVehicle,
+       kVehicleLimit,
        [](const std::string& f, const fs::path& out) {
-         return std::vector<std::string>{"generate", "room", "--seed", "1", "--vehicle", f,
-                                         "-o", (out / "world.json").string(), "--svg", (out / "world.svg").string()};
+         return std::vector<std::string>{"generate",  "room",
+                                         "--seed",    "1",
+                                         "--vehicle", f,
+                                         "-o",        (out / "world.json").string(),
+                                         "--svg",     (out / "world.svg").string()};
        },
-       {"world.json", "world.svg"}, false},
-      {"bench (suite)", ".json", kSuite, kSuiteLimit,
+       {"world.json", "world.svg"},
+       false},
+      {"bench (suite)",
+       ".json",
+       kSuite,
+       kSuiteLimit,
        [](const std::string& f, const fs::path& out) {
          return std::vector<std::string>{"bench", f, "--jobs", "1", "--quiet", "--out", out.string()};
        },
-       {"runs.jsonl", "summary.json", "summary.md", "report.html"}, false},
-      {"bench --rulebase", ".fll", kRulebase, kRulebaseLimit,
+       {"runs.jsonl", "summary.json", "summary.md", "report.html"},
+       false},
+      {"bench --rulebase",
+       ".fll",
+       kRulebase,
+       kRulebaseLimit,
        [](const std::string& f, const fs::path& out) {
-         return std::vector<std::string>{"bench", kSuite, "--rulebase", f, "--jobs", "1", "--quiet", "--out",
-                                         out.string()};
+         return std::vector<std::string>{"bench", kSuite,    "--rulebase", f,           "--jobs",
+                                         "1",     "--quiet", "--out",      out.string()};
        },
-       {"runs.jsonl", "summary.json", "summary.md", "report.html"}, false},
+       {"runs.jsonl", "summary.json", "summary.md", "report.html"},
+       false},
   };
 }
 
@@ -246,7 +355,8 @@ std::vector<FileCommand> file_commands(const fs::path& work) {
 RunResult run_and_check_outputs(const FileCommand& command, const std::string& file, const fs::path& out) {
   fs::remove_all(out);
   fs::create_directories(out);
-  for (const std::string& name : command.outputs) write_text(out / name, "earlier output of a successful run\n");
+  for (const std::string& name : command.outputs)
+    write_text(out / name, "earlier output of a successful run\n");
   const auto before = snapshot(out);
   const RunResult r = run_fuzzynav(command.args(file, out));
   CHECK(snapshot(out) == before);  // nothing clobbered, nothing half-written or left behind
@@ -293,7 +403,10 @@ TEST_CASE("bad input: missing, unreadable, empty, binary, truncated and huge fil
       }
       if (running_as_root()) {
         static bool said = false;  // once per process, not once per section
-        if (!said) WARN("running as root: a chmod 000 file stays readable, so the unreadable-file case uses a directory only");
+        if (!said)
+          WARN(
+              "running as root: a chmod 000 file stays readable, so the unreadable-file case uses a "
+              "directory only");
         said = true;
       } else {
         INFO(command.name << ": a file without read permission");
@@ -314,7 +427,9 @@ TEST_CASE("bad input: missing, unreadable, empty, binary, truncated and huge fil
       {
         INFO(command.name << ": binary file");
         const fs::path file = work / ("binary" + command.extension);
-        write_text(file, std::string("\x7f" "ELF\x02\x01\x01\0\0\0\xff\xfe\x80 binary\n", 19));
+        write_text(file, std::string("\x7f"
+                                     "ELF\x02\x01\x01\0\0\0\xff\xfe\x80 binary\n",
+                                     19));
         check_refused(run_and_check_outputs(command, file.string(), out), file.string(), 1);
       }
       {
@@ -382,7 +497,9 @@ TEST_CASE("bad input: malformed and out-of-range content is reported at its line
   auto run_scenario = [](const std::string& f, const fs::path& out) {
     return std::vector<std::string>{"run", f, "--out", out.string()};
   };
-  auto validate = [](const std::string& f, const fs::path&) { return std::vector<std::string>{"validate", f}; };
+  auto validate = [](const std::string& f, const fs::path&) {
+    return std::vector<std::string>{"validate", f};
+  };
   auto drive = [](const std::string& f, const fs::path& out) {
     return std::vector<std::string>{"drive", f, "--wheels", "10,10", "--time", "0.2", "--out", out.string()};
   };
@@ -394,41 +511,126 @@ TEST_CASE("bad input: malformed and out-of-range content is reported at its line
   const std::vector<std::string> run_outputs = {"metrics.json", "trace.csv", "scenario.json"};
 
   const std::vector<Malformed> cases = {
-      {"FLL: a misspelled term type", "misspelled.fll", read_text(rulebase), "term: RIGHT Gaussian",
-       "term: RIGHT Gausian", "Gausian", {"Gaussian"}, validate, {}},
-      {"JSON rulebase: a rule without 'then'", "no_then.json",
-       read_text(source_dir() + "/fuzz/seeds/json_rulebase/rodic_mester.json"), "is FORWARD then speed is HIGH",
-       "is FORWARD speed is HIGH", "speed is HIGH", {"then"}, validate, {}},
-      {".fis: an unknown membership function", "bad_mf.fis",
-       read_text(source_dir() + "/fuzz/seeds/fis/rodic_mester.fis"), "'RIGHT':'gaussmf'", "'RIGHT':'gaussian'",
-       "", {"gaussian"}, validate, {}},
-      {"scenario: a negative physics step", "negative_step.json", scenario, "\"physics_step\": 0.001",
-       "\"physics_step\": -0.001", "-0.001", {"/timing/physics_step"}, run_scenario, run_outputs},
-      {"scenario: mu = 0", "mu_zero.json", scenario, "\"mu\": 0.45", "\"mu\": 0", "0, \"rolling_resistance\"", {"/ground/mu"},
-       run_scenario, run_outputs},
-      {"scenario: mu < 0", "mu_negative.json", scenario, "\"mu\": 0.45", "\"mu\": -0.3", "-0.3", {"/ground/mu"},
-       run_scenario, run_outputs},
-      {"scenario: NaN (not JSON)", "nan.json", scenario, "\"mu\": 0.45", "\"mu\": NaN", "NaN", {"invalid JSON"},
-       run_scenario, run_outputs},
-      {"scenario: a number beyond a double", "overflow.json", scenario, "\"mu\": 0.45", "\"mu\": 1e999", "",
-       {"1e999"}, run_scenario, run_outputs},
-      {"scenario: an unknown key", "unknown_key.json", scenario, "\"goal_radius\"", "\"goal_radious\"",
-       "\"goal_radious\"", {"goal_radious"}, run_scenario, run_outputs},
-      {"scenario: NaN in compare", "nan_compare.json", scenario, "\"mu\": 0.45", "\"mu\": NaN", "NaN",
+      {"FLL: a misspelled term type",
+       "misspelled.fll",
+       read_text(rulebase),
+       "term: RIGHT Gaussian",
+       "term: RIGHT Gausian",
+       "Gausian",
+       {"Gaussian"},
+       validate,
+       {}},
+      {"JSON rulebase: a rule without 'then'",
+       "no_then.json",
+       read_text(source_dir() + "/fuzz/seeds/json_rulebase/rodic_mester.json"),
+       "is FORWARD then speed is HIGH",
+       "is FORWARD speed is HIGH",
+       "speed is HIGH",
+       {"then"},
+       validate,
+       {}},
+      {".fis: an unknown membership function",
+       "bad_mf.fis",
+       read_text(source_dir() + "/fuzz/seeds/fis/rodic_mester.fis"),
+       "'RIGHT':'gaussmf'",
+       "'RIGHT':'gaussian'",
+       "",
+       {"gaussian"},
+       validate,
+       {}},
+      {"scenario: a negative physics step",
+       "negative_step.json",
+       scenario,
+       "\"physics_step\": 0.001",
+       "\"physics_step\": -0.001",
+       "-0.001",
+       {"/timing/physics_step"},
+       run_scenario,
+       run_outputs},
+      {"scenario: mu = 0",
+       "mu_zero.json",
+       scenario,
+       "\"mu\": 0.45",
+       "\"mu\": 0",
+       "0, \"rolling_resistance\"",
+       {"/ground/mu"},
+       run_scenario,
+       run_outputs},
+      {"scenario: mu < 0",
+       "mu_negative.json",
+       scenario,
+       "\"mu\": 0.45",
+       "\"mu\": -0.3",
+       "-0.3",
+       {"/ground/mu"},
+       run_scenario,
+       run_outputs},
+      {"scenario: NaN (not JSON)",
+       "nan.json",
+       scenario,
+       "\"mu\": 0.45",
+       "\"mu\": NaN",
+       "NaN",
+       {"invalid JSON"},
+       run_scenario,
+       run_outputs},
+      {"scenario: a number beyond a double",
+       "overflow.json",
+       scenario,
+       "\"mu\": 0.45",
+       "\"mu\": 1e999",
+       "",
+       {"1e999"},
+       run_scenario,
+       run_outputs},
+      {"scenario: an unknown key",
+       "unknown_key.json",
+       scenario,
+       "\"goal_radius\"",
+       "\"goal_radious\"",
+       "\"goal_radious\"",
+       {"goal_radious"},
+       run_scenario,
+       run_outputs},
+      {"scenario: NaN in compare",
+       "nan_compare.json",
+       scenario,
+       "\"mu\": 0.45",
+       "\"mu\": NaN",
+       "NaN",
        {"invalid JSON"},
        [](const std::string& f, const fs::path& out) {
          return std::vector<std::string>{"compare", f, "--out", out.string()};
        },
        {"comparison.json", "report.html"}},
-      {"vehicle: zero mass (drive)", "zero_mass.json", read_text(source_dir() + "/" + kVehicle),
-       "\"mass\": {\"value\": 20,", "\"mass\": {\"value\": 0,", "", {"/inertia/mass"}, drive, {"trace.csv"}},
-      {"vehicle: negative wheel radius", "negative_radius.json", read_text(source_dir() + "/" + kVehicle),
-       "\"wheel_radius\": {\"value\": 0.05,", "\"wheel_radius\": {\"value\": -0.05,", "",
-       {"/geometry/wheel_radius"}, drive, {"trace.csv"}},
-      {"eval --csv: a cell that is not a number", "bad_cell.csv",
-       read_text(source_dir() + "/fuzz/seeds/eval_csv/header.csv"), "0,3,3,3,3,0.5", "0,3,x3,3,3,0.5", "x3",
+      {"vehicle: zero mass (drive)",
+       "zero_mass.json",
+       read_text(source_dir() + "/" + kVehicle),
+       "\"mass\": {\"value\": 20,",
+       "\"mass\": {\"value\": 0,",
+       "",
+       {"/inertia/mass"},
+       drive,
+       {"trace.csv"}},
+      {"vehicle: negative wheel radius",
+       "negative_radius.json",
+       read_text(source_dir() + "/" + kVehicle),
+       "\"wheel_radius\": {\"value\": 0.05,",
+       "\"wheel_radius\": {\"value\": -0.05,",
+       "",
+       {"/geometry/wheel_radius"},
+       drive,
+       {"trace.csv"}},
+      {"eval --csv: a cell that is not a number",
+       "bad_cell.csv",
+       read_text(source_dir() + "/fuzz/seeds/eval_csv/header.csv"),
+       "0,3,3,3,3,0.5",
+       "0,3,x3,3,3,0.5",
+       "x3",
        {"x3", "proximityBck"},
-       [](const std::string& f, const fs::path&) { return std::vector<std::string>{"eval", kRulebase, "--csv", f}; },
+       [](const std::string& f, const fs::path&) {
+         return std::vector<std::string>{"eval", kRulebase, "--csv", f};
+       },
        {}},
   };
   for (const Malformed& c : cases) {
@@ -438,7 +640,8 @@ TEST_CASE("bad input: malformed and out-of-range content is reported at its line
       write_text(file, text);
       const fs::path out = work / "out";
       fs::create_directories(out);
-      for (const std::string& name : c.outputs) write_text(out / name, "earlier output of a successful run\n");
+      for (const std::string& name : c.outputs)
+        write_text(out / name, "earlier output of a successful run\n");
       const auto before = snapshot(out);
       const RunResult r = run_fuzzynav(c.args(file.string(), out));
       check_refused(r, file.string(), 1);
@@ -446,8 +649,8 @@ TEST_CASE("bad input: malformed and out-of-range content is reported at its line
       for (const std::string& word : c.says) CHECK(r.err.find(word) != std::string::npos);
       if (!c.at.empty()) {
         const auto [line, column] = position_of(text, c.at);
-        CHECK(r.err.find(file.string() + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error:") !=
-              std::string::npos);
+        CHECK(r.err.find(file.string() + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                         ": error:") != std::string::npos);
       }
     }
   }
@@ -478,8 +681,8 @@ TEST_CASE("bad input: a vehicle with zero mass or a rulebase that is not the nav
     write_text(work / "scenario.json", s.dump(2));
     const std::string other = source_dir() + "/tests/dsl/data/valid/activations.fll";
     for (const std::string command : {"run", "compare"}) {
-      const RunResult r =
-          run_fuzzynav({command, (work / "scenario.json").string(), "--rulebase", other, "--out", out.string()});
+      const RunResult r = run_fuzzynav(
+          {command, (work / "scenario.json").string(), "--rulebase", other, "--out", out.string()});
       INFO(command);
       check_refused(r, other, 1);
       CHECK(r.err.find("proximityFwd") != std::string::npos);  // names what is missing
@@ -596,11 +799,16 @@ TEST_CASE("bad input: out-of-range drive values are refused, naming the flag, ke
   write_text(out / "trace.csv", "earlier output of a successful run\n");
   const auto before = snapshot(out);
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
-      {{"--wheels", "10,10", "--dt", "-0.001"}, "--dt"},   {{"--wheels", "10,10", "--dt", "0"}, "--dt"},
-      {{"--wheels", "10,10", "--dt", "nan"}, "--dt"},      {{"--wheels", "10,10", "--mu", "0"}, "--mu"},
-      {{"--wheels", "10,10", "--mu", "-0.75"}, "--mu"},    {{"--wheels", "10,10", "--time", "-1"}, "--time"},
-      {{"--wheels", "10,10", "--time", "1e9"}, "--time"},  {{"--wheels", "inf,1"}, "--wheels"},
-      {{"--wheels", "10,10", "--slope", "95,0"}, "--slope"}, {{"--controller", "dynamic", "--ref", "nan,0"}, "--ref"},
+      {{"--wheels", "10,10", "--dt", "-0.001"}, "--dt"},
+      {{"--wheels", "10,10", "--dt", "0"}, "--dt"},
+      {{"--wheels", "10,10", "--dt", "nan"}, "--dt"},
+      {{"--wheels", "10,10", "--mu", "0"}, "--mu"},
+      {{"--wheels", "10,10", "--mu", "-0.75"}, "--mu"},
+      {{"--wheels", "10,10", "--time", "-1"}, "--time"},
+      {{"--wheels", "10,10", "--time", "1e9"}, "--time"},
+      {{"--wheels", "inf,1"}, "--wheels"},
+      {{"--wheels", "10,10", "--slope", "95,0"}, "--slope"},
+      {{"--controller", "dynamic", "--ref", "nan,0"}, "--ref"},
   };
   for (const auto& [flags, flag] : cases) {
     std::vector<std::string> args = {"drive", kVehicle};
@@ -650,7 +858,8 @@ TEST_CASE("bad input: an output that cannot be written is an error naming it, an
 // A vehicle the reader accepts (every value positive) but whose integration blows up: a 1 mg
 // robot under the kinematic controller at 1 ms. The run must end as "diverged" with the time
 // and the variable, and write no NaN or infinity anywhere (issue 10, numerical safety).
-TEST_CASE("bad input: a run that diverges ends as 'diverged' and writes no NaN or infinity", "[cli][bad-input]") {
+TEST_CASE("bad input: a run that diverges ends as 'diverged' and writes no NaN or infinity",
+          "[cli][bad-input]") {
   const fs::path work = fresh_directory("diverge");
   const fs::path vehicle = work / "one_milligram.json";
   write_text(vehicle, replaced(read_text(source_dir() + "/" + kVehicle), "\"mass\": {\"value\": 20,",
@@ -660,8 +869,8 @@ TEST_CASE("bad input: a run that diverges ends as 'diverged' and writes no NaN o
   s["rulebase"] = source_dir() + "/" + kRulebase;
   write_text(work / "scenario.json", s.dump(2));
   const fs::path out = work / "out";
-  const RunResult r =
-      run_fuzzynav({"run", (work / "scenario.json").string(), "--controller", "kinematic", "--out", out.string()});
+  const RunResult r = run_fuzzynav(
+      {"run", (work / "scenario.json").string(), "--controller", "kinematic", "--out", out.string()});
   INFO(r.err << r.out);
   CHECK(r.signal == 0);
   REQUIRE(fs::exists(out / "metrics.json"));
@@ -682,7 +891,8 @@ TEST_CASE("bad input: a run that diverges ends as 'diverged' and writes no NaN o
 
 // bench-merge reads directories written by bench: each must hold bench.json (the manifest) and
 // runs.jsonl. Broken or foreign directories are refused, naming the file, and --out is untouched.
-TEST_CASE("bad input: bench-merge refuses missing, foreign and broken bench directories", "[cli][bad-input]") {
+TEST_CASE("bad input: bench-merge refuses missing, foreign and broken bench directories",
+          "[cli][bad-input]") {
   const fs::path work = fresh_directory("merge");
   const fs::path out = work / "merged";
   fs::create_directories(out);
@@ -706,7 +916,8 @@ TEST_CASE("bad input: bench-merge refuses missing, foreign and broken bench dire
   };
   for (const auto& [dir, file] : cases) {
     INFO(dir.string());
-    const RunResult r = run_fuzzynav({"bench-merge", dir.string(), dir.string() + "_twin", "--out", out.string()});
+    const RunResult r =
+        run_fuzzynav({"bench-merge", dir.string(), dir.string() + "_twin", "--out", out.string()});
     INFO("stderr: " << r.err);
     CHECK(r.signal == 0);
     CHECK(r.exit_code == 1);

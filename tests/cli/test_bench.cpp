@@ -263,7 +263,8 @@ TEST_CASE("bench: --integrator reaches every run and survives bench-merge", "[cl
     CHECK(b.at("integrator") == "rk4");
     CHECK(a.at("integrator") != "rk4");  // the tiny suite's worlds keep the vehicle's default
     // Another integrator gives other trajectories: the paths differ beyond rounding.
-    if (std::abs(a.at("path_length_m").get<double>() - b.at("path_length_m").get<double>()) > 1e-9) ++differing;
+    if (std::abs(a.at("path_length_m").get<double>() - b.at("path_length_m").get<double>()) > 1e-9)
+      ++differing;
   }
   CHECK(differing > 0);
 

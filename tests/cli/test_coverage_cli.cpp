@@ -33,8 +33,8 @@ std::vector<std::string> strings(const json& array) {
 
 TEST_CASE("validate --coverage: the paper's rulebase, 10^6 samples by default, exact and sampled agree",
           "[cli][coverage]") {
-  const auto r = run_fuzzynav({"validate", "tests/cli/data/rodic_mester_frozen.fll", "--coverage", "--mirror", kMirror,
-                               "--json", "--max-boxes", "0"});
+  const auto r = run_fuzzynav({"validate", "tests/cli/data/rodic_mester_frozen.fll", "--coverage", "--mirror",
+                               kMirror, "--json", "--max-boxes", "0"});
   CHECK(r.exit_code == 0);  // findings are warnings: they fail only with --strict
   CHECK(r.err.empty());
   const json out = json::parse(r.out);
@@ -97,8 +97,8 @@ TEST_CASE("validate --coverage: the paper's rulebase, 10^6 samples by default, e
 
 TEST_CASE("validate --coverage: the text report and one warning per finding, at the rule's line",
           "[cli][coverage]") {
-  const auto r = run_fuzzynav(
-      {"validate", "tests/cli/data/rodic_mester_frozen.fll", "--coverage", "--mirror", kMirror, "--samples", "100000"});
+  const auto r = run_fuzzynav({"validate", "tests/cli/data/rodic_mester_frozen.fll", "--coverage", "--mirror",
+                               kMirror, "--samples", "100000"});
   CHECK(r.exit_code == 0);
   // As many warnings as findings (the reader itself has none for this file).
   const auto findings_at = r.out.find("  findings: ");
@@ -106,9 +106,9 @@ TEST_CASE("validate --coverage: the text report and one warning per finding, at 
   const std::string findings =
       r.out.substr(findings_at + 12, r.out.find('\n', findings_at) - findings_at - 12);
   CHECK(std::stoi(findings) >= 5);  // the gap, two subsumed rules, rows 9 and 10 without an image
-  CHECK(r.out.rfind(
-            "tests/cli/data/rodic_mester_frozen.fll: valid (6 inputs, 2 outputs, 13 rules, " + findings + " warnings)\n",
-            0) == 0);
+  CHECK(r.out.rfind("tests/cli/data/rodic_mester_frozen.fll: valid (6 inputs, 2 outputs, 13 rules, " +
+                        findings + " warnings)\n",
+                    0) == 0);
   CHECK(r.out.find("coverage (threshold 0.1") != std::string::npos);
   CHECK(r.out.find("sampled: 100000 quasi-random points (seed 1)") != std::string::npos);
   CHECK(r.out.find("exact: not proven") != std::string::npos);
@@ -116,18 +116,17 @@ TEST_CASE("validate --coverage: the text report and one warning per finding, at 
   CHECK(r.out.find("subsumed rules: 12 by 3 (proven), 13 by 4 (proven)") != std::string::npos);
   CHECK(r.out.find("rules without a mirror image: 9, 10") != std::string::npos);
   // Rule 12 is line 94 of the file; the caret display shows the rule.
-  CHECK(r.err.find(
-            "tests/cli/data/rodic_mester_frozen.fll:94:9: warning: coverage: rule 12 is subsumed by rule 3 (proven)") !=
-        std::string::npos);
-  CHECK(r.err.find(
-            "tests/cli/data/rodic_mester_frozen.fll: warning: coverage: the strongest rule activation is below 0.1") !=
-        std::string::npos);
+  CHECK(r.err.find("tests/cli/data/rodic_mester_frozen.fll:94:9: warning: coverage: rule 12 is subsumed by "
+                   "rule 3 (proven)") != std::string::npos);
+  CHECK(r.err.find("tests/cli/data/rodic_mester_frozen.fll: warning: coverage: the strongest rule activation "
+                   "is below 0.1") != std::string::npos);
 
-  const auto strict = run_fuzzynav({"validate", "tests/cli/data/rodic_mester_frozen.fll", "--coverage", "--mirror",
-                                    kMirror, "--samples", "100000", "--strict"});
+  const auto strict = run_fuzzynav({"validate", "tests/cli/data/rodic_mester_frozen.fll", "--coverage",
+                                    "--mirror", kMirror, "--samples", "100000", "--strict"});
   CHECK(strict.exit_code == 1);
-  CHECK(strict.out.rfind("tests/cli/data/rodic_mester_frozen.fll: invalid with --strict (" + findings + " warnings)\n",
-                         0) == 0);
+  CHECK(strict.out.rfind(
+            "tests/cli/data/rodic_mester_frozen.fll: invalid with --strict (" + findings + " warnings)\n",
+            0) == 0);
 }
 
 TEST_CASE("validate --coverage: the as-printed table's asymmetry", "[cli][coverage]") {
@@ -145,16 +144,16 @@ TEST_CASE("validate --coverage: the as-printed table's asymmetry", "[cli][covera
 }
 
 TEST_CASE("validate --coverage: the JSON twin declares its mirror map in properties", "[cli][coverage]") {
-  const auto r =
-      run_fuzzynav({"validate", "tests/cli/data/rodic_mester_frozen.json", "--coverage", "--samples", "20000", "--json"});
+  const auto r = run_fuzzynav(
+      {"validate", "tests/cli/data/rodic_mester_frozen.json", "--coverage", "--samples", "20000", "--json"});
   CHECK(r.exit_code == 0);
   const json s = json::parse(r.out)["files"][0]["coverage"]["symmetry"];
   REQUIRE(s.is_object());
   CHECK(s["mirror"] == "course -> -course, proximityRgt <-> proximityLft, yawrate -> -yawrate");
   CHECK(strings(s["unmirrored_rules"]) == std::vector<std::string>{"9", "10"});
   // An FLL file without properties gets no symmetry check unless --mirror is given.
-  const auto fll =
-      run_fuzzynav({"validate", "tests/cli/data/rodic_mester_frozen.fll", "--coverage", "--samples", "20000"});
+  const auto fll = run_fuzzynav(
+      {"validate", "tests/cli/data/rodic_mester_frozen.fll", "--coverage", "--samples", "20000"});
   CHECK(fll.exit_code == 0);
   CHECK(fll.out.find("symmetry: not checked") != std::string::npos);
 }

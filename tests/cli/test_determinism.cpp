@@ -18,8 +18,8 @@
 #include "run.hpp"
 
 namespace fs = std::filesystem;
-using fuzzynav::test::RunResult;
 using fuzzynav::test::run_fuzzynav;
+using fuzzynav::test::RunResult;
 using fuzzynav::test::source_dir;
 
 namespace {

@@ -72,7 +72,8 @@ double straight_membership_at_0_2() {
     std::istringstream words(line);
     std::string term, name, type;
     double mean = 0, sd = 0;
-    if (words >> term >> name >> type >> mean >> sd && term == "term:" && name == "STRAIGHT" && type == "Gaussian")
+    if (words >> term >> name >> type >> mean >> sd && term == "term:" && name == "STRAIGHT" &&
+        type == "Gaussian")
       return std::exp(-(0.2 - mean) * (0.2 - mean) / (2 * sd * sd));
   }
   FAIL("no 'term: STRAIGHT Gaussian' line in " << kRulebase);
@@ -157,7 +158,8 @@ TEST_CASE("eval --csv: a bad cell is reported at FILE:LINE:COL, with nothing on 
   CHECK(s.err.find(":1:6: error: expected 6 values, found 2") != std::string::npos);
 }
 
-TEST_CASE("eval: unknown and missing inputs exit 1, malformed and duplicate ones 2, each named", "[cli][eval]") {
+TEST_CASE("eval: unknown and missing inputs exit 1, malformed and duplicate ones 2, each named",
+          "[cli][eval]") {
   const auto unknown = run_fuzzynav({"eval", kRulebase, "corse=0.2"});
   CHECK(unknown.exit_code == 1);
   CHECK(unknown.err.find("unknown input 'corse'; did you mean 'course'?") != std::string::npos);

@@ -151,8 +151,8 @@ TEST_CASE("plot mf: named variables only, and the curves peak where the terms do
   CHECK(highest_point(lines[2]) == 400);
   CHECK_FALSE(has_text(xml, "motion (input)"));
 
-  const auto two =
-      run_fuzzynav({"plot", "mf", "tests/cli/data/rodic_mester_frozen.json", "proximityFwd", "yawrate", "-o", svg});
+  const auto two = run_fuzzynav(
+      {"plot", "mf", "tests/cli/data/rodic_mester_frozen.json", "proximityFwd", "yawrate", "-o", svg});
   CHECK(two.exit_code == 0);
   const XmlCheck both = check_xml(read(svg));
   REQUIRE(both.ok);
@@ -164,8 +164,8 @@ TEST_CASE("plot surface: a colour map with contours, a colour bar and the held i
   const TempDir dir("surface");
   const std::string svg = dir.file("surface.svg");
   const auto r =
-      run_fuzzynav({"plot", "surface", "tests/cli/data/rodic_mester_frozen.fll", "course", "proximityRgt", "yawrate",
-                    "--fix", "proximityFwd=3", "--fix", "motion=1", "--grid", "21", "-o", svg});
+      run_fuzzynav({"plot", "surface", "tests/cli/data/rodic_mester_frozen.fll", "course", "proximityRgt",
+                    "yawrate", "--fix", "proximityFwd=3", "--fix", "motion=1", "--grid", "21", "-o", svg});
   INFO(r.err);
   CHECK(r.exit_code == 0);
   const XmlCheck xml = check_xml(read(svg));
@@ -244,8 +244,8 @@ TEST_CASE("plot: the SVGs open in Chromium (when it is installed)", "[cli][plot]
   const std::string mf = dir.file("mf.svg");
   const std::string surface = dir.file("surface.svg");
   REQUIRE(run_fuzzynav({"plot", "mf", "tests/cli/data/rodic_mester_frozen.fll", "-o", mf}).exit_code == 0);
-  REQUIRE(run_fuzzynav({"plot", "surface", "tests/cli/data/rodic_mester_frozen.fll", "proximityFwd", "motion", "speed",
-                        "-o", surface})
+  REQUIRE(run_fuzzynav({"plot", "surface", "tests/cli/data/rodic_mester_frozen.fll", "proximityFwd", "motion",
+                        "speed", "-o", surface})
               .exit_code == 0);
   for (const std::string& file : {mf, surface}) {
     const std::string dom = chromium_dom(file, dir);

@@ -97,7 +97,8 @@ TEST_CASE("validate: no file is a usage error", "[cli][validate]") {
 
 TEST_CASE("validate --coverage: a negative seed or sample count is a usage error", "[cli][validate]") {
   for (const std::string flag : {"--seed", "--samples", "--budget", "--max-boxes"}) {
-    const auto r = run_fuzzynav({"validate", "tests/cli/data/rodic_mester_frozen.fll", "--coverage", flag, "-1"});
+    const auto r =
+        run_fuzzynav({"validate", "tests/cli/data/rodic_mester_frozen.fll", "--coverage", flag, "-1"});
     INFO(flag << ": " << r.err);
     CHECK(r.exit_code == 2);
     CHECK(r.err.find("fuzzynav validate: error: " + flag + ": must be a whole number >= 0, got -1") !=

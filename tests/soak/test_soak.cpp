@@ -160,7 +160,8 @@ TEST_CASE("randomised worlds never diverge, never sink into walls, keep speeds b
   REQUIRE(shipped.size() >= 5);
 
   // Generated worlds run the shipped robot and navigator (a generated scenario names neither).
-  const std::string shipped_rulebase = (fs::path(FUZZYNAV_SOURCE_DIR) / "rulebases" / "rodic_mester.fll").string();
+  const std::string shipped_rulebase =
+      (fs::path(FUZZYNAV_SOURCE_DIR) / "rulebases" / "rodic_mester.fll").string();
   const vehicle::ParamsLoad robot =
       vehicle::load_params_file(fs::path(FUZZYNAV_SOURCE_DIR) / "scenarios" / "vehicles" / "robulab10.json");
   REQUIRE(robot.ok());
@@ -178,17 +179,20 @@ TEST_CASE("randomised worlds never diverge, never sink into walls, keep speeds b
       // The generators in turn, each with a random seed and random sizes inside its limits.
       std::uniform_real_distribution<double> unit(0.0, 1.0);
       sim::GeneratorRequest request;
-      request.kind = std::array{sim::GeneratorKind::Maze, sim::GeneratorKind::Barn, sim::GeneratorKind::Room}
-          [static_cast<std::size_t>(w) % 3];
+      request.kind = std::array{sim::GeneratorKind::Maze, sim::GeneratorKind::Barn,
+                                sim::GeneratorKind::Room}[static_cast<std::size_t>(w) % 3];
       request.seed = random() % 1000000;
       request.footprint = sim::footprint_of(*robot.params);
-      const auto cells = [&](int low, int high) { return double(low + static_cast<int>(random() % (high - low + 1))); };
+      const auto cells = [&](int low, int high) {
+        return double(low + static_cast<int>(random() % (high - low + 1)));
+      };
       switch (request.kind) {
         case sim::GeneratorKind::Maze:
           request.settings = {{"rows", cells(2, 5)}, {"cols", cells(2, 5)}, {"braid", unit(random)}};
           break;
         case sim::GeneratorKind::Barn:
-          request.settings = {{"rows", cells(12, 24)}, {"cols", cells(12, 24)}, {"fill", 0.30 + 0.15 * unit(random)}};
+          request.settings = {
+              {"rows", cells(12, 24)}, {"cols", cells(12, 24)}, {"fill", 0.30 + 0.15 * unit(random)}};
           break;
         case sim::GeneratorKind::Room:
           request.settings = {{"count", cells(2, 12)}};
@@ -212,7 +216,8 @@ TEST_CASE("randomised worlds never diverge, never sink into walls, keep speeds b
       ++worlds_by_kind["shipped"];
     }
     std::string description;
-    const sim::Scenario scenario = vary(base->scenario, base->vehicle, random, static_cast<int>(w), description);
+    const sim::Scenario scenario =
+        vary(base->scenario, base->vehicle, random, static_cast<int>(w), description);
     if (const char* dump = std::getenv("FUZZYNAV_SOAK_DUMP"); dump && std::to_string(w) == dump) {
       std::ofstream(fs::temp_directory_path() / "soak_world.json") << sim::to_json_text(scenario);
     }
@@ -284,7 +289,8 @@ TEST_CASE("randomised worlds never diverge, never sink into walls, keep speeds b
   summary << ";";
   for (const auto& [reason, n] : end_reasons) summary << " " << reason << " " << n;
   summary << "; deepest penetration " << deepest * 1e3 << " mm, fastest " << fastest << " m/s, "
-          << fastest_turn << " rad/s, wheels " << fastest_wheel << " rad/s, kinetic energy " << largest_energy << " J; " << collisions << " collisions, "
-          << undefined_navigation << " navigation periods with an undefined output";
+          << fastest_turn << " rad/s, wheels " << fastest_wheel << " rad/s, kinetic energy " << largest_energy
+          << " J; " << collisions << " collisions, " << undefined_navigation
+          << " navigation periods with an undefined output";
   WARN(summary.str());  // shown in the test log: the figures of docs/reliability.md
 }
