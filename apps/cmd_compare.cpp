@@ -2,6 +2,7 @@
 // kinematic and the dynamic controller, side by side. Writes DIR/comparison.json,
 // DIR/report.html and each run's files under DIR/kinematic/ and DIR/dynamic/.
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -255,8 +256,10 @@ int run_compare(const CompareOptions& o) {
   std::printf("compare: %s (mu %s), kinematic vs dynamic control\n", o.scenario.c_str(),
               report::format_number(prepared->scenario.ground.mu, 2).c_str());
   std::cout << report::format_text_table(table);
-  std::printf(
-      "paper (Sec. 5, Fig. 7): trip about 46 s with kinematic control, about 39 s with dynamic control\n");
+  // The paper's figures for this scenario, where its metadata states them ("paper_result").
+  if (const auto metadata = nlohmann::json::parse(prepared->scenario.metadata, nullptr, false);
+      metadata.is_object() && metadata.contains("paper_result") && metadata["paper_result"].is_string())
+    std::printf("%s\n", metadata["paper_result"].get<std::string>().c_str());
   std::printf("report: %s\n", (out / "report.html").string().c_str());
   std::printf("comparison: %s\n", (out / "comparison.json").string().c_str());
   return kSuccess;

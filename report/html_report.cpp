@@ -107,9 +107,39 @@ void HtmlReport::add_heading(std::string_view text, int level) {
 
 void HtmlReport::add_paragraph(std::string_view text) { body_ += "<p>" + xml_escape(text) + "</p>\n"; }
 
+// An SVG's ids (clip paths, gradients) are unique within that SVG only (SvgDocument::unique_id);
+// inline in one HTML page they share one id space, and a second chart's url(#clip0) would
+// resolve to the first chart's clip rectangle (its curves cut off). Every id, and every
+// reference to one (url(#...), href="#..."), gets the figure's own prefix.
+namespace {
+std::string with_prefixed_ids(std::string_view svg, std::string_view prefix) {
+  std::string out;
+  out.reserve(svg.size() + 64);
+  static constexpr std::string_view kMarkers[] = {" id=\"", "url(#", "href=\"#"};
+  std::size_t at = 0;
+  while (at < svg.size()) {
+    std::size_t next = std::string_view::npos;
+    std::string_view marker;
+    for (std::string_view m : kMarkers)
+      if (const std::size_t found = svg.find(m, at); found < next) {
+        next = found;
+        marker = m;
+      }
+    if (next == std::string_view::npos) {
+      out += svg.substr(at);
+      break;
+    }
+    out += svg.substr(at, next + marker.size() - at);
+    out += prefix;
+    at = next + marker.size();
+  }
+  return out;
+}
+}  // namespace
+
 void HtmlReport::add_figure(std::string_view svg, std::string_view caption) {
   body_ += "<figure>\n";
-  body_ += svg;
+  body_ += with_prefixed_ids(svg, "f" + std::to_string(figures_++) + "-");
   if (!caption.empty()) body_ += "<figcaption>" + xml_escape(caption) + "</figcaption>\n";
   body_ += "</figure>\n";
 }

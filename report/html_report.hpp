@@ -56,6 +56,7 @@ class HtmlReport {
  private:
   std::string title_;
   std::string body_;
+  int figures_ = 0;  // figures added: each one's SVG ids get the prefix "f<n>-"
 };
 
 }  // namespace fuzzynav::report

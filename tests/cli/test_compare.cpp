@@ -54,7 +54,10 @@ TEST_CASE("compare prints the side-by-side table and writes comparison.json and 
   for (const char* metric :
        {"trip_time_s", "rms_jerk", "rms_yaw_accel", "rms_center_deviation_m", "energy_j"})
     CHECK(r.out.find(metric) != std::string::npos);
-  CHECK(r.out.find("46 s") != std::string::npos);  // the paper's figures, for comparison
+  // The paper's result for this scenario (its metadata "paper_result"), not the labyrinth's trip
+  // times, which were printed for every scenario before.
+  CHECK(r.out.find("paper (Sec. 5, Fig. 9-10)") != std::string::npos);
+  CHECK(r.out.find("46 s") == std::string::npos);
   CHECK(r.out.find((dir / "report.html").string()) != std::string::npos);
   const std::string json = read(dir / "comparison.json");
   CHECK(json.find("\"kinematic\": {") != std::string::npos);
@@ -66,6 +69,15 @@ TEST_CASE("compare prints the side-by-side table and writes comparison.json and 
     CHECK(std::filesystem::exists(dir / run / "trace.csv"));
     CHECK(std::filesystem::exists(dir / run / "scenario.json"));
   }
+}
+
+TEST_CASE("compare prints no paper figures for a scenario without them", "[cli][compare]") {
+  const auto dir = fresh_directory("no_paper");
+  const auto r = run_fuzzynav({"compare", "scenarios/friction_patch.json", "--out", dir.string()});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("paper (") == std::string::npos);
+  CHECK(r.out.find((dir / "report.html").string()) != std::string::npos);
 }
 
 TEST_CASE("compare --json prints comparison.json", "[cli][compare]") {

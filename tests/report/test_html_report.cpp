@@ -1,10 +1,14 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "markup_check.hpp"
 #include "report/html_report.hpp"
 #include "report/map.hpp"
+#include "report/plot.hpp"
 
 using namespace fuzzynav;
 
@@ -79,4 +83,50 @@ TEST_CASE("the markup check itself catches malformed documents", "[report][html]
   CHECK_FALSE(test::markup_problem("<div>").empty());
   CHECK(test::markup_problem("<!DOCTYPE html><html><meta charset=\"utf-8\"><p>a &amp; b</p><br/></html>")
             .empty());
+}
+
+// Each chart's SVG numbers its clip paths from 0; inline in one page they share one id space.
+// Before the prefixing, the second chart's url(#clip0) resolved to the first chart's clip
+// rectangle (seen: curves of compare's "Wheel angular speeds" and "Slip" panels cut off).
+TEST_CASE("charts in one page have unique ids, each reference resolves inside its own figure",
+          "[report][html]") {
+  report::LineChart narrow, wide;
+  narrow.x.label = wide.x.label = "t (s)";
+  narrow.y.label = wide.y.label = "v";
+  narrow.series.push_back({"a", {{0, 0}, {1, 1}}, "#1f77b4"});
+  wide.series.push_back({"b", {{0, 0}, {100, 50}}, "#d62728"});
+  const std::string first = report::render_svg(narrow), second = report::render_svg(wide);
+  REQUIRE(first.find("id=\"clip0\"") != std::string::npos);  // the clash the page must avoid
+  REQUIRE(second.find("id=\"clip0\"") != std::string::npos);
+  report::HtmlReport html("charts");
+  html.add_figure(first, "first");
+  const std::vector<std::pair<std::string, std::string>> row{{second, "second"}, {first, "third"}};
+  html.add_figure_row(row);
+  const std::string text = html.str();
+  CHECK(test::markup_problem(text).empty());
+
+  std::vector<std::string> figures;
+  for (std::size_t at = 0; (at = text.find("<figure>", at)) != std::string::npos; ++at)
+    figures.push_back(text.substr(at, text.find("</figure>", at) - at));
+  REQUIRE(figures.size() == 3);
+  std::set<std::string> all_ids;
+  std::size_t id_count = 0;
+  for (const std::string& figure : figures) {
+    std::set<std::string> ids;
+    for (std::size_t at = 0; (at = figure.find(" id=\"", at)) != std::string::npos; ++at) {
+      const std::size_t start = at + 5;
+      ids.insert(figure.substr(start, figure.find('"', start) - start));
+      ++id_count;
+    }
+    std::size_t references = 0;
+    for (std::size_t at = 0; (at = figure.find("url(#", at)) != std::string::npos; ++at, ++references) {
+      const std::size_t start = at + 5;
+      const std::string id = figure.substr(start, figure.find(')', start) - start);
+      INFO(id);
+      CHECK(ids.count(id) == 1);
+    }
+    CHECK(references > 0);
+    all_ids.insert(ids.begin(), ids.end());
+  }
+  CHECK(all_ids.size() == id_count);  // no id twice in the page
 }
