@@ -721,6 +721,29 @@ class Compiler {
     }
   }
 
+  // A Gaussian or bell whose width parameter is zero is 0 everywhere but at its centre, where it is
+  // 0/0 = NaN (fuzzylite evaluates it so, and so do we: a rule using it there fires with NaN); a
+  // negative one acts as its absolute value (the formulas square it), almost always a typo.
+  static std::string degenerate_scale(const fuzzy::TermShape& shape) {
+    const auto check = [](double value, const char* what) -> std::string {
+      if (value == 0)
+        return std::string(what) + " 0: the membership is 0 everywhere except NaN at its centre";
+      if (value < 0)
+        return std::string("negative ") + what + " " + format_short(value) + " acts as " +
+               format_short(-value);
+      return {};
+    };
+    if (const auto* g = std::get_if<fuzzy::Gaussian>(&shape))
+      return check(g->standard_deviation, "standard deviation");
+    if (const auto* g = std::get_if<fuzzy::GaussianProduct>(&shape)) {
+      if (std::string why = check(g->standard_deviation_a, "first standard deviation"); !why.empty())
+        return why;
+      return check(g->standard_deviation_b, "second standard deviation");
+    }
+    if (const auto* b = std::get_if<fuzzy::Bell>(&shape)) return check(b->width, "width");
+    return {};
+  }
+
   void warnings() {
     if (d_.has_errors()) return;  // the model is not usable: warnings would be noise
     std::size_t rules = 0;
@@ -735,6 +758,11 @@ class Compiler {
         if (std::holds_alternative<fuzzy::Linear>(term.shape) ||
             std::holds_alternative<fuzzy::Constant>(term.shape))
           continue;
+        if (const std::string why = degenerate_scale(term.shape); !why.empty()) {
+          d_.warning(place.terms[t].where,
+                     "term '" + term.name + "' of " + kind + " '" + variable.name + "': " + why);
+          continue;  // its membership is not a curve: "outside the range" would mislead
+        }
         const double height = height_of(term.shape);
         if (height <= 0) continue;
         const double peak = max_membership(term.shape, variable.minimum, variable.maximum);
