@@ -71,7 +71,7 @@ fuzzynav_fuzz_target(vehicle SOURCES fuzz_vehicle.cpp DICT dict/vehicle.dict MAX
 fuzzynav_fuzz_target(eval_csv DICT dict/eval_csv.dict MAX_LEN 4096
   SOURCES fuzz_eval_csv.cpp ${PROJECT_SOURCE_DIR}/apps/command.cpp ${PROJECT_SOURCE_DIR}/apps/cli_options.cpp ${PROJECT_SOURCE_DIR}/apps/rulebase_loader.cpp
   LIBS CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::FUZZYLITE fuzzynav::sim
-  SEEDS fuzz/seeds/eval_csv/*)
+  SEEDS fuzz/seeds/eval_csv/* rulebases/*.csv)
 fuzzynav_fuzz_target(suite SOURCES fuzz_suite.cpp DICT dict/suite.dict MAX_LEN 16384
   LIBS fuzzynav::sim
   SEEDS scenarios/suites/*.json)
