@@ -69,9 +69,9 @@ Runner setup_convert(CLI::App& sub) {
   return [options] { return convert(*options); };
 }
 
-const CommandRegistration registration{
-    Command{"convert", "Convert a rulebase between FLL, JSON and .fis, refusing lossy conversions", 11,
-            setup_convert}};
+const CommandRegistration registration{Command{
+    "convert", "Convert a rulebase between FLL, JSON and .fis (refuses what the target cannot express)", 11,
+    setup_convert}};
 
 }  // namespace
 }  // namespace fuzzynav::app

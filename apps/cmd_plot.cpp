@@ -42,6 +42,7 @@ struct PlotError {
 struct PlotOptions {
   std::string rulebase;
   std::vector<std::string> variables;  // mf: the variables; surface: IN1 IN2 OUT
+  std::string in1, in2, out;           // surface: the positional IN1 IN2 OUT, into `variables`
   std::vector<std::string> fixed;      // surface: --fix name=value
   std::string output;
   std::size_t samples = 401;  // mf: points per term
@@ -299,10 +300,10 @@ const CommandRegistration registration{Command{
           "The control surface OUT(IN1, IN2) as a colour map with contours (like MATLAB's gensurf)");
       surface->add_option("RULEBASE", surface_options->rulebase, "Rulebase file (.fll, .json, .fis)")
           ->required();
-      surface
-          ->add_option("IN1", surface_options->variables, "x-axis input, y-axis input, output: IN1 IN2 OUT")
-          ->required()
-          ->expected(3);
+      // Three named positionals (one option with expected(3) showed as "IN1(3x)" in the usage).
+      surface->add_option("IN1", surface_options->in1, "Input on the x axis")->required();
+      surface->add_option("IN2", surface_options->in2, "Input on the y axis")->required();
+      surface->add_option("OUT", surface_options->out, "Output shown as colours")->required();
       surface->add_option("--fix", surface_options->fixed,
                           "name=value: hold another input at this value (default: its range midpoint)");
       add_output_option(*surface, surface_options->output, "SVG file to write")->required();
@@ -313,6 +314,7 @@ const CommandRegistration registration{Command{
           "error.");
       return [mf, mf_options, surface_options] {
         if (mf->parsed()) return run_plot(*mf_options, false);
+        surface_options->variables = {surface_options->in1, surface_options->in2, surface_options->out};
         return run_plot(*surface_options, true);
       };
     }}};
