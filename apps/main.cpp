@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <vector>
 #include <exception>
@@ -33,6 +34,57 @@ std::string command_path(const CLI::App& app, int argc, char** argv) {
   return path;
 }
 
+// The (sub)command the arguments name (the same walk as command_path).
+const CLI::App* command_app(const CLI::App& app, int argc, char** argv) {
+  const CLI::App* current = &app;
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') break;
+    const CLI::App* next = nullptr;
+    for (const CLI::App* sub : current->get_subcommands({}))
+      if (sub->get_name() == word) next = sub;
+    if (next == nullptr) break;
+    current = next;
+  }
+  return current;
+}
+
+// CLI11's messages for the common slips, said the way the rest of fuzzynav says things: an
+// unknown flag is named with the closest real one ("The following arguments were not expected:
+// dynamic --contoller" becomes "unknown option '--contoller'; did you mean '--controller'?"), and
+// a value that does not convert names the option ("Could not convert: --mu = abc").
+std::string usage_message(const CLI::ParseError& error, const CLI::App& command, int argc, char** argv) {
+  if (dynamic_cast<const CLI::ExtrasError*>(&error)) {
+    std::vector<std::string> names;
+    for (const CLI::Option* option : command.get_options()) {
+      for (const std::string& name : option->get_lnames()) names.push_back("--" + name);
+      for (const std::string& name : option->get_snames()) names.push_back("-" + name);
+    }
+    for (int i = 1; i < argc; ++i) {
+      std::string word = argv[i];
+      // Option-like words only: "-x" or "--name", not a negative number given as a value.
+      const char first_letter =
+          word.size() > 1 && word[1] == '-' ? (word.size() > 2 ? word[2] : '\0') : word[1];
+      if (word.size() < 2 || word[0] != '-' || !std::isalpha(static_cast<unsigned char>(first_letter)))
+        continue;
+      if (const std::size_t equals = word.find('='); equals != std::string::npos) word.resize(equals);
+      if (std::find(names.begin(), names.end(), word) != names.end()) continue;
+      const std::string near = fuzzynav::dsl::closest_name(word, names);
+      return "unknown option '" + word + "'" +
+             (near.empty() ? std::string() : "; did you mean '" + near + "'?");
+    }
+  }
+  const std::string what = error.what();
+  static const std::string kConvert = "Could not convert: ";
+  if (what.rfind(kConvert, 0) == 0) {
+    const std::string rest = what.substr(kConvert.size());
+    if (const std::size_t equals = rest.find(" = "); equals != std::string::npos)
+      return rest.substr(0, equals) + ": '" + rest.substr(equals + 3) +
+             "' is not a valid value (see the option's type in --help)";
+  }
+  return what;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -51,7 +103,17 @@ int main(int argc, char** argv) {
     runners[sub] = command.setup(*sub);
   }
 
-  // Name an unknown subcommand ourselves: CLI11 would only say "a subcommand is required".
+  // Name an unknown subcommand or top-level option ourselves: CLI11 would only say "a subcommand
+  // is required".
+  if (argc > 1 && argv[1][0] == '-' && std::string(argv[1]) != "-h" && std::string(argv[1]) != "--help" &&
+      std::string(argv[1]) != "--version") {
+    static const std::vector<std::string> kTopLevel = {"--help", "--version"};
+    const std::string suggestion = fuzzynav::dsl::closest_name(argv[1], kTopLevel);
+    std::cerr << "fuzzynav: error: unknown option '" << argv[1] << "'"
+              << (suggestion.empty() ? std::string() : "; did you mean '" + suggestion + "'?") << "\n"
+              << "see fuzzynav --help\n";
+    return kUsage;
+  }
   if (argc > 1 && argv[1][0] != '-') {
     const std::string word = argv[1];
     std::vector<std::string> names;
@@ -76,7 +138,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // Name the (sub)command whose arguments are wrong, and where its options are listed.
     const std::string command = command_path(app, argc, argv);
-    std::cerr << command << ": error: " << e.what() << "\n"
+    std::cerr << command << ": error: " << usage_message(e, *command_app(app, argc, argv), argc, argv) << "\n"
               << "see " << command << " --help\n";
     return kUsage;
   }

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
 #include "run.hpp"
 
 using fuzzynav::test::run_fuzzynav;
@@ -54,6 +56,34 @@ TEST_CASE("a parse error names the subcommand and where its options are listed",
     CHECK(r.err.rfind(c.command + ": error: ", 0) == 0);
     CHECK(r.err.find("\nsee " + c.command + " --help\n") != std::string::npos);
   }
+}
+
+TEST_CASE("a misspelt option is named with the closest real one, a bad value with its option", "[cli]") {
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{"run", "scenarios/paper_labyrinth.json", "--contoller", "dynamic", "--out", "x"},
+       "fuzzynav run: error: unknown option '--contoller'; did you mean '--controller'?"},
+      {{"plot", "mf", "rulebases/rodic_mester.fll", "-o", "x.svg", "--sampels", "3"},
+       "fuzzynav plot mf: error: unknown option '--sampels'; did you mean '--samples'?"},
+      {{"--verison"}, "fuzzynav: error: unknown option '--verison'; did you mean '--version'?"},
+      {{"run", "scenarios/paper_labyrinth.json", "--mu", "abc", "--out", "x"},
+       "fuzzynav run: error: --mu: 'abc' is not a valid value"},
+      // A negative number given as a value is not taken for the unknown option: the stray word is.
+      {{"drive", "scenarios/vehicles/robulab10.json", "--wheels", "-5,5", "--out", "x", "stray"},
+       "fuzzynav drive: error: The following argument was not expected: stray"},
+  };
+  for (const Case& c : cases) {
+    const auto r = run_fuzzynav(c.args);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.rfind(c.message, 0) == 0);
+    CHECK(r.out.empty());
+  }
+  CHECK_FALSE(std::filesystem::exists("x"));
+  CHECK_FALSE(std::filesystem::exists("x.svg"));
 }
 
 TEST_CASE("a bad flag value found by a command names the command too", "[cli]") {
