@@ -133,7 +133,9 @@ std::vector<std::optional<double>> parse_assignments(const fuzzy::EngineModel& m
   return values;
 }
 
-std::string missing_inputs_message(const fuzzy::EngineModel& model, const std::vector<bool>& have) {
+// `hint`: how to give the missing values where the user is (name=value arguments, CSV columns).
+std::string missing_inputs_message(const fuzzy::EngineModel& model, const std::vector<bool>& have,
+                                   const std::string& hint = "give name=value for every input") {
   std::string missing;
   std::size_t count = 0;
   for (std::size_t i = 0; i < model.inputs.size(); ++i)
@@ -142,7 +144,7 @@ std::string missing_inputs_message(const fuzzy::EngineModel& model, const std::v
       ++count;
     }
   return std::string(count == 1 ? "missing a value for input " : "missing values for inputs ") + missing +
-         " (give name=value for every input)";
+         " (" + hint + ")";
 }
 
 // ---- one evaluation, printed ------------------------------------------------------------------
@@ -371,7 +373,9 @@ int run_csv(const LoadedRulebase& rulebase, const EvalOptions& options) {
           column_input.push_back(*index);
         }
         for (bool h : have)
-          if (!h) csv_error(options.csv, line_number, 1, line, missing_inputs_message(model, have));
+          if (!h)
+            csv_error(options.csv, line_number, 1, line,
+                      missing_inputs_message(model, have, "add a column for each to the header row"));
         continue;
       }
       for (const auto& v : fixed_values)
