@@ -52,15 +52,40 @@ endfunction()
 
 # fuzzynav_add_test(MODULE SOURCES ... [LIBS ...]): one Catch2 executable per module,
 # every TEST_CASE registered with ctest through catch_discover_tests.
+# Test code (Catch2 drivers and the checks) is compiled at a lower optimisation level than the
+# modules it tests: the code under test keeps the build's flags (-O3 in release, -O1 under the
+# sanitizers), so what is tested is what ships, while the drivers, whose expanded CHECK macros
+# make large functions, compile 2-3 times faster. Measured on tests/cli/test_bad_input.cpp:
+# release 14.4 s at -O2 (-O3 is the default) -> 8.2 s at -O1; asan 43.6 s at -O1 -> 19.3 s at -O0.
+function(fuzzynav_test_flags target)
+  fuzzynav_target_flags(${target})
+  if(FUZZYNAV_SANITIZE)
+    target_compile_options(${target} PRIVATE -O0)
+  elseif(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
+    target_compile_options(${target} PRIVATE -O1)
+  endif()
+endfunction()
+
+# Catch2's main() (the heaviest translation unit of the tests), compiled once for every test
+# executable.
+function(fuzzynav_catch_main)
+  if(NOT TARGET fuzzynav_catch_main)
+    add_library(fuzzynav_catch_main OBJECT ${PROJECT_SOURCE_DIR}/tests/catch_main.cpp)
+    target_link_libraries(fuzzynav_catch_main PRIVATE Catch2::Catch2)
+    fuzzynav_test_flags(fuzzynav_catch_main)
+  endif()
+endfunction()
+
 function(fuzzynav_add_test module)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   set(target test_${module})
-  add_executable(${target} ${PROJECT_SOURCE_DIR}/tests/catch_main.cpp ${ARG_SOURCES})
+  fuzzynav_catch_main()
+  add_executable(${target} $<TARGET_OBJECTS:fuzzynav_catch_main> ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE Catch2::Catch2 ${ARG_LIBS})
   target_compile_definitions(${target} PRIVATE
     FUZZYNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FUZZYNAV_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  fuzzynav_target_flags(${target})
+  fuzzynav_test_flags(${target})
   # --warn NoTests: a ctest entry whose name no longer selects its test case (e.g. a name
   # with a ";", which catch_discover_tests splits) fails instead of passing silently.
   catch_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} EXTRA_ARGS --warn NoTests
