@@ -13,6 +13,10 @@ option(FUZZYNAV_BUILD_TESTS "Build the Catch2 test executables" ON)
 option(FUZZYNAV_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(FUZZYNAV_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(FUZZYNAV_FUZZ "Build the libFuzzer targets of fuzz/ (clang; the fuzz preset)" OFF)
+# The replay tests of fuzz/ (regressions: NAME). Off in the asan preset: the fuzz build (clang,
+# ASan + UBSan) replays the same seed and regression inputs first whenever it runs (make fuzz,
+# .ci/run), and the asan build saves their 20 translation units.
+option(FUZZYNAV_REPLAYS "Build the fuzz targets' replay tests in the normal builds" ON)
 
 find_program(FUZZYNAV_CCACHE ccache)
 if(FUZZYNAV_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
