@@ -24,6 +24,7 @@
 #include <string_view>
 #include <vector>
 
+#include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "apps/rulebase_loader.hpp"
 #include "common/detail/json.hpp"
@@ -123,15 +124,8 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::optional<double> parse_number(std::string_view text) {
-  text = trim(text);
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  if (text.empty()) return std::nullopt;
-  double value = 0.0;
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (result.ec != std::errc() || result.ptr != text.data() + text.size()) return std::nullopt;
-  return value;
-}
+// A number written in an expectation, blanks around it allowed (app::parse_number takes none).
+std::optional<double> parse_trimmed_number(std::string_view text) { return parse_number(trim(text)); }
 
 std::optional<Condition> parse_condition(std::string_view written) {
   Condition c;
@@ -155,8 +149,8 @@ std::optional<Condition> parse_condition(std::string_view written) {
     if (range.size() < 2 || comma == std::string_view::npos) return std::nullopt;
     const char open = range.front(), close = range.back();
     if ((open != '[' && open != '(') || (close != ']' && close != ')')) return std::nullopt;
-    const auto a = parse_number(range.substr(1, comma - 1));
-    const auto b = parse_number(range.substr(comma + 1, range.size() - comma - 2));
+    const auto a = parse_trimmed_number(range.substr(1, comma - 1));
+    const auto b = parse_trimmed_number(range.substr(comma + 1, range.size() - comma - 2));
     if (!a || !b || !(*a <= *b)) return std::nullopt;
     c.kind = Kind::In;
     c.a = *a;
@@ -174,12 +168,12 @@ std::optional<Condition> parse_condition(std::string_view written) {
     const auto plus_minus = rest.find("+-");
     if (plus_minus != std::string_view::npos) {
       if (kind != Kind::Equal && kind != Kind::NotEqual) return std::nullopt;
-      const auto tolerance = parse_number(rest.substr(plus_minus + 2));
+      const auto tolerance = parse_trimmed_number(rest.substr(plus_minus + 2));
       if (!tolerance || !(*tolerance >= 0.0)) return std::nullopt;
       c.tolerance = *tolerance;
       rest = rest.substr(0, plus_minus);
     }
-    const auto a = parse_number(rest);
+    const auto a = parse_trimmed_number(rest);
     if (!a) return std::nullopt;
     c.kind = kind;
     c.a = *a;
@@ -530,9 +524,9 @@ class ExpectationReader {
     for (const auto& [key, value] : rules.items()) {
       const std::string at = pointer + "/" + token(key);
       const auto slash = key.find('/');
-      const auto block =
-          slash == std::string::npos ? std::optional<double>(1.0) : parse_number(key.substr(0, slash));
-      const auto rule = parse_number(slash == std::string::npos ? key : key.substr(slash + 1));
+      const auto block = slash == std::string::npos ? std::optional<double>(1.0)
+                                                    : parse_trimmed_number(key.substr(0, slash));
+      const auto rule = parse_trimmed_number(slash == std::string::npos ? key : key.substr(slash + 1));
       // 1-based whole numbers, small enough to convert (no rulebase has 10^9 rules).
       const bool whole = block && rule && *block == std::floor(*block) && *rule == std::floor(*rule) &&
                          *block >= 1 && *rule >= 1 && *block <= 1e9 && *rule <= 1e9;

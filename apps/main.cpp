@@ -16,25 +16,8 @@
 
 namespace {
 
-// "fuzzynav", "fuzzynav run" or "fuzzynav plot mf": the command the arguments name, from the
-// subcommand words that lead them (options come after the subcommand names).
-std::string command_path(const CLI::App& app, int argc, char** argv) {
-  std::string path = "fuzzynav";
-  const CLI::App* current = &app;
-  for (int i = 1; i < argc; ++i) {
-    const std::string word = argv[i];
-    if (word.empty() || word[0] == '-') break;
-    const CLI::App* next = nullptr;
-    for (const CLI::App* sub : current->get_subcommands({}))
-      if (sub->get_name() == word) next = sub;
-    if (next == nullptr) break;
-    path += " " + word;
-    current = next;
-  }
-  return path;
-}
-
-// The (sub)command the arguments name (the same walk as command_path).
+// The (sub)command the arguments name, from the subcommand words that lead them (options come
+// after the subcommand names).
 const CLI::App* command_app(const CLI::App& app, int argc, char** argv) {
   const CLI::App* current = &app;
   for (int i = 1; i < argc; ++i) {
@@ -47,6 +30,14 @@ const CLI::App* command_app(const CLI::App& app, int argc, char** argv) {
     current = next;
   }
   return current;
+}
+
+// "fuzzynav", "fuzzynav run" or "fuzzynav plot mf": the name of the command the arguments name.
+std::string command_path(const CLI::App& app, int argc, char** argv) {
+  std::string path;
+  for (const CLI::App* a = command_app(app, argc, argv); a->get_parent() != nullptr; a = a->get_parent())
+    path = " " + a->get_name() + path;
+  return "fuzzynav" + path;
 }
 
 // CLI11's messages for the common slips, said the way the rest of fuzzynav says things: an
