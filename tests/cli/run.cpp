@@ -7,12 +7,39 @@
 
 #include <cerrno>
 #include <cstring>
+#include <map>
+#include <memory>
 #include <stdexcept>
 
 namespace fuzzynav::test {
 
 std::string fuzzynav_path() { return FUZZYNAV_PROGRAM; }
 std::string source_dir() { return FUZZYNAV_SOURCE_DIR; }
+
+namespace {
+// A folder of temporary files, removed when the process ends (static storage).
+struct ProcessFolder {
+  std::filesystem::path path;
+  ~ProcessFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+};
+}  // namespace
+
+std::filesystem::path fresh_directory(const std::string& prefix, const std::string& name) {
+  static std::map<std::string, std::unique_ptr<ProcessFolder>> folders;
+  auto& folder = folders[prefix];
+  if (!folder) {
+    folder = std::make_unique<ProcessFolder>();
+    folder->path =
+        std::filesystem::temp_directory_path() / ("fuzzynav_" + prefix + "_" + std::to_string(::getpid()));
+  }
+  const std::filesystem::path dir = folder->path / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
 
 RunResult run_fuzzynav(const std::vector<std::string>& args, const std::string& input,
                        const std::string& cwd) {

@@ -1,6 +1,7 @@
 // Runs the fuzzynav program as a user would and captures what it does.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -20,5 +21,10 @@ RunResult run_fuzzynav(const std::vector<std::string>& args, const std::string& 
 
 std::string fuzzynav_path();
 std::string source_dir();
+
+// An empty directory `name` inside this process's scratch folder
+// (TMPDIR/fuzzynav_<prefix>_<pid>), which is removed when the process ends. ctest runs test
+// cases in parallel, in separate processes, so each gets its own.
+std::filesystem::path fresh_directory(const std::string& prefix, const std::string& name);
 
 }  // namespace fuzzynav::test

@@ -62,24 +62,8 @@ void write_text(const fs::path& path, const std::string& text) {
 }
 
 // A fresh directory per test case (ctest runs cases in parallel, in separate processes).
-// This process's folder of temporary files, removed when the process ends.
-struct ProcessFolder {
-  fs::path path = fs::temp_directory_path() / ("fuzzynav_bad_input_" + std::to_string(::getpid()));
-  ~ProcessFolder() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
-const fs::path& process_folder() {
-  static const ProcessFolder folder;
-  return folder.path;
-}
-
 fs::path fresh_directory(const std::string& name) {
-  const fs::path dir = process_folder() / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return fuzzynav::test::fresh_directory("bad_input", name);
 }
 
 bool running_as_root() { return ::geteuid() == 0; }

@@ -31,24 +31,8 @@ std::string read_text(const fs::path& path) {
   return text.str();
 }
 
-// This process's folder of temporary files, removed when the process ends.
-struct ProcessFolder {
-  fs::path path = fs::temp_directory_path() / ("fuzzynav_determinism_" + std::to_string(::getpid()));
-  ~ProcessFolder() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
-const fs::path& process_folder() {
-  static const ProcessFolder folder;
-  return folder.path;
-}
-
 fs::path fresh_directory(const std::string& name) {
-  const fs::path dir = process_folder() / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return fuzzynav::test::fresh_directory("determinism", name);
 }
 
 // The clock metrics (sim::is_wall_clock_metric): the only fields allowed to differ. Listed here
