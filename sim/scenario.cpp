@@ -66,41 +66,6 @@ struct Context {
   }
 };
 
-std::string join(const std::string& path, std::string_view key) {
-  std::string escaped;
-  for (char c : key) {
-    if (c == '~')
-      escaped += "~0";
-    else if (c == '/')
-      escaped += "~1";
-    else
-      escaped += c;
-  }
-  return path + "/" + escaped;
-}
-std::string join(const std::string& path, std::size_t index) { return path + "/" + std::to_string(index); }
-
-std::string describe(const Json& node) {
-  switch (node.type()) {
-    case Json::value_t::null:
-      return "null";
-    case Json::value_t::boolean:
-      return "a boolean";
-    case Json::value_t::string:
-      return "a string";
-    case Json::value_t::array:
-      return "an array";
-    case Json::value_t::object:
-      return "an object";
-    case Json::value_t::number_integer:
-    case Json::value_t::number_unsigned:
-    case Json::value_t::number_float:
-      return "a number (" + node.dump() + ")";
-    default:
-      return "a value";
-  }
-}
-
 std::string number_text(double value) {
   std::ostringstream out;
   out << value;
@@ -162,11 +127,11 @@ class Reader {
     const auto found = object_.find(std::string(key));
     if (found == object_.end()) {
       if (field.required)
-        context_.errors.push_back(
-            {join(path_, key), path_, false, "missing member \"" + std::string(key) + "\""});
+        context_.errors.push_back({common::json_pointer_join(path_, key), path_, false,
+                                   "missing member \"" + std::string(key) + "\""});
       return;
     }
-    read_value(*found, join(path_, key), value, field, context_);
+    read_value(*found, common::json_pointer_join(path_, key), value, field, context_);
   }
 
   void metadata(std::string_view key, std::string& value) {
@@ -174,7 +139,8 @@ class Reader {
     const auto found = object_.find(std::string(key));
     if (found == object_.end()) return;
     if (!found->is_object()) {
-      context_.error(join(path_, key), "expected an object, found " + describe(*found));
+      context_.error(common::json_pointer_join(path_, key),
+                     "expected an object, found " + common::detail::describe_json_value(*found, true));
       return;
     }
     value = found->dump();
@@ -190,7 +156,8 @@ class Reader {
       std::string message = "unknown member \"" + key + "\"";
       const std::string suggestion = dsl::closest_name(key, std::span<const std::string>(known_));
       if (!suggestion.empty()) message += "; did you mean \"" + suggestion + "\"?";
-      context_.errors.push_back({join(path_, key), join(path_, key), true, message});
+      context_.errors.push_back(
+          {common::json_pointer_join(path_, key), common::json_pointer_join(path_, key), true, message});
     }
   }
 
@@ -205,7 +172,7 @@ void read_point(const Json& node, const std::string& path, Vec2& point, Context&
   if (!node.is_array() || node.size() != 2 || !node[0].is_number() || !node[1].is_number()) {
     context.error(path, "expected a point [x, y] of two numbers, found " +
                             (node.is_array() ? "an array of " + std::to_string(node.size()) + " elements"
-                                             : describe(node)));
+                                             : common::detail::describe_json_value(node, true)));
     return;
   }
   const double x = node[0].get<double>(), y = node[1].get<double>();
@@ -249,10 +216,14 @@ void alternative_names(std::vector<std::string>& names) {
 template <class T>
 void read_value(const Json& node, const std::string& path, T& value, const Field& field, Context& context) {
   if constexpr (std::is_same_v<T, bool>) {
-    if (!node.is_boolean()) return context.error(path, "expected true or false, found " + describe(node));
+    if (!node.is_boolean())
+      return context.error(
+          path, "expected true or false, found " + common::detail::describe_json_value(node, true));
     value = node.get<bool>();
   } else if constexpr (std::is_same_v<T, double>) {
-    if (!node.is_number()) return context.error(path, "expected a number, found " + describe(node));
+    if (!node.is_number())
+      return context.error(path,
+                           "expected a number, found " + common::detail::describe_json_value(node, true));
     const double number = node.get<double>();
     if (!within(number, field.limits))
       return context.error(
@@ -260,7 +231,8 @@ void read_value(const Json& node, const std::string& path, T& value, const Field
     value = number;
   } else if constexpr (std::is_same_v<T, int>) {
     if (!node.is_number_integer())
-      return context.error(path, "expected a whole number, found " + describe(node));
+      return context.error(
+          path, "expected a whole number, found " + common::detail::describe_json_value(node, true));
     const auto number = node.get<std::int64_t>();
     if (node.is_number_unsigned() && node.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))
       return context.error(
@@ -271,10 +243,13 @@ void read_value(const Json& node, const std::string& path, T& value, const Field
     value = static_cast<int>(number);
   } else if constexpr (std::is_same_v<T, std::uint64_t>) {
     if (!node.is_number_unsigned())
-      return context.error(path, "expected a whole number >= 0, found " + describe(node));
+      return context.error(
+          path, "expected a whole number >= 0, found " + common::detail::describe_json_value(node, true));
     value = node.get<std::uint64_t>();
   } else if constexpr (std::is_same_v<T, std::string>) {
-    if (!node.is_string()) return context.error(path, "expected a string, found " + describe(node));
+    if (!node.is_string())
+      return context.error(path,
+                           "expected a string, found " + common::detail::describe_json_value(node, true));
     value = node.get<std::string>();
   } else if constexpr (std::is_enum_v<T>) {
     const auto names = enum_names<T>();
@@ -283,7 +258,8 @@ void read_value(const Json& node, const std::string& path, T& value, const Field
     std::string list;
     for (const std::string& name : candidates) list += (list.empty() ? "\"" : ", \"") + name + "\"";
     if (!node.is_string())
-      return context.error(path, "expected one of " + list + ", found " + describe(node));
+      return context.error(
+          path, "expected one of " + list + ", found " + common::detail::describe_json_value(node, true));
     const std::string text = node.get<std::string>();
     for (const auto& [name, kind] : names)
       if (name == text) {
@@ -302,19 +278,22 @@ void read_value(const Json& node, const std::string& path, T& value, const Field
       return;
     }
     if (!node.is_object())
-      return context.error(path, "expected a wall (an object or a list of points), found " + describe(node));
+      return context.error(path, "expected a wall (an object or a list of points), found " +
+                                     common::detail::describe_json_value(node, true));
     Reader reader(node, path, context);
     value.serialize(reader);
     reader.finish();
   } else if constexpr (is_vector<T>::value) {
-    if (!node.is_array()) return context.error(path, "expected an array, found " + describe(node));
+    if (!node.is_array())
+      return context.error(path,
+                           "expected an array, found " + common::detail::describe_json_value(node, true));
     if (node.size() > kMaxArrayElements)
       return context.error(path, "too many elements (" + std::to_string(node.size()) + "; at most " +
                                      std::to_string(kMaxArrayElements) + ")");
     value.clear();
     value.resize(node.size());
     for (std::size_t i = 0; i < node.size(); ++i)
-      read_value(node[i], join(path, i), value[i], Field{}, context);
+      read_value(node[i], common::json_pointer_join(path, i), value[i], Field{}, context);
   } else if constexpr (is_optional<T>::value) {
     typename T::value_type inner{};
     const std::size_t errors_before = context.errors.size();
@@ -325,24 +304,30 @@ void read_value(const Json& node, const std::string& path, T& value, const Field
     alternative_names<T>(types);
     std::string list;
     for (const std::string& name : types) list += (list.empty() ? "\"" : ", \"") + name + "\"";
-    if (!node.is_object()) return context.error(path, "expected an object, found " + describe(node));
+    if (!node.is_object())
+      return context.error(path,
+                           "expected an object, found " + common::detail::describe_json_value(node, true));
     const auto type = node.find("type");
     if (type == node.end()) {
-      context.errors.push_back(
-          {join(path, "type"), path, false, "missing member \"type\" (one of " + list + ")"});
+      context.errors.push_back({common::json_pointer_join(path, "type"), path, false,
+                                "missing member \"type\" (one of " + list + ")"});
       return;
     }
     if (!type->is_string())
-      return context.error(join(path, "type"), "expected one of " + list + ", found " + describe(*type));
+      return context.error(
+          common::json_pointer_join(path, "type"),
+          "expected one of " + list + ", found " + common::detail::describe_json_value(*type, true));
     const std::string name = type->get<std::string>();
     if (!read_alternative(node, path, name, value, context)) {
       std::string message = "unknown type \"" + name + "\": expected one of " + list;
       const std::string suggestion = dsl::closest_name(name, std::span<const std::string>(types));
       if (!suggestion.empty()) message += "; did you mean \"" + suggestion + "\"?";
-      context.error(join(path, "type"), message);
+      context.error(common::json_pointer_join(path, "type"), message);
     }
   } else {
-    if (!node.is_object()) return context.error(path, "expected an object, found " + describe(node));
+    if (!node.is_object())
+      return context.error(path,
+                           "expected an object, found " + common::detail::describe_json_value(node, true));
     Reader reader(node, path, context);
     value.serialize(reader);
     reader.finish();
@@ -484,7 +469,7 @@ void check_polygon(const std::vector<Vec2>& points, const std::string& path, std
 void check_scenario(const Scenario& s, Context& context) {
   for (std::size_t i = 0; i < s.walls.size(); ++i) {
     const Wall& wall = s.walls[i];
-    const std::string path = join(join("/walls", i), "points");
+    const std::string path = common::json_pointer_join(common::json_pointer_join("/walls", i), "points");
     const std::size_t needed = wall.closed ? 3 : 2;
     if (wall.points.size() < needed) {
       context.error(path, "a " + std::string(wall.closed ? "closed " : "") + "wall needs at least " +
@@ -494,19 +479,23 @@ void check_scenario(const Scenario& s, Context& context) {
     }
     for (std::size_t p = 0; p + 1 < wall.points.size(); ++p)
       if (length(wall.points[p + 1] - wall.points[p]) < 1e-9)
-        context.error(join(path, p + 1), "repeats the previous point (a wall segment of zero length)");
+        context.error(common::json_pointer_join(path, p + 1),
+                      "repeats the previous point (a wall segment of zero length)");
   }
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
-    const std::string path = join("/obstacles", i);
+    const std::string path = common::json_pointer_join("/obstacles", i);
     if (const auto* rectangle = std::get_if<RectangleObstacle>(&s.obstacles[i])) {
       if (!(rectangle->size.x > 0.0) || !(rectangle->size.y > 0.0))
-        context.error(join(path, "size"), "a rectangle's length and width must both be > 0");
+        context.error(common::json_pointer_join(path, "size"),
+                      "a rectangle's length and width must both be > 0");
     } else if (const auto* polygon = std::get_if<PolygonObstacle>(&s.obstacles[i])) {
-      check_polygon(polygon->points, join(path, "points"), "a polygon", context);
+      check_polygon(polygon->points, common::json_pointer_join(path, "points"), "a polygon", context);
     }
   }
   for (std::size_t i = 0; i < s.zones.size(); ++i)
-    check_polygon(s.zones[i].polygon, join(join("/zones", i), "polygon"), "a zone", context);
+    check_polygon(s.zones[i].polygon,
+                  common::json_pointer_join(common::json_pointer_join("/zones", i), "polygon"), "a zone",
+                  context);
 
   const Timing& timing = s.timing;
   const double ratio = timing.navigation_period / timing.physics_step;
@@ -571,7 +560,8 @@ ScenarioLoad parse_scenario(std::string_view text, const std::string& file_name,
   Context context;
   Scenario scenario;
   if (!document.is_object()) {
-    context.error("", "a scenario must be a JSON object, found " + describe(document));
+    context.error(
+        "", "a scenario must be a JSON object, found " + common::detail::describe_json_value(document, true));
   } else {
     Reader reader(document, "", context);
     scenario.serialize(reader);

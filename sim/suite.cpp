@@ -25,35 +25,6 @@ struct Pending {
   std::string message;
 };
 
-std::string join(const std::string& path, std::string_view key) {
-  std::string escaped;
-  for (char c : key)
-    escaped += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
-  return path + "/" + escaped;
-}
-std::string join(const std::string& path, std::size_t index) { return path + "/" + std::to_string(index); }
-
-std::string describe(const Json& node) {
-  switch (node.type()) {
-    case Json::value_t::null:
-      return "null";
-    case Json::value_t::boolean:
-      return "a boolean";
-    case Json::value_t::string:
-      return "a string";
-    case Json::value_t::array:
-      return "an array";
-    case Json::value_t::object:
-      return "an object";
-    case Json::value_t::number_integer:
-    case Json::value_t::number_unsigned:
-    case Json::value_t::number_float:
-      return "a number (" + node.dump() + ")";
-    default:
-      return "a value";
-  }
-}
-
 class Reader {
  public:
   std::vector<Pending> errors;
@@ -70,7 +41,8 @@ class Reader {
       std::string message = "unknown member \"" + key + "\"";
       const std::string suggestion = dsl::closest_name(key, std::span<const std::string>(known));
       if (!suggestion.empty()) message += "; did you mean \"" + suggestion + "\"?";
-      errors.push_back({join(path, key), join(path, key), true, message});
+      errors.push_back(
+          {common::json_pointer_join(path, key), common::json_pointer_join(path, key), true, message});
     }
   }
 
@@ -78,13 +50,14 @@ class Reader {
     const auto found = object.find(std::string(key));
     if (found != object.end()) return &*found;
     if (required)
-      errors.push_back({join(path, key), path, false, "missing member \"" + std::string(key) + "\""});
+      errors.push_back(
+          {common::json_pointer_join(path, key), path, false, "missing member \"" + std::string(key) + "\""});
     return nullptr;
   }
 
   bool string(const Json& node, const std::string& path, std::string& out) {
     if (!node.is_string()) {
-      error(path, "expected a string, found " + describe(node));
+      error(path, "expected a string, found " + common::detail::describe_json_value(node, true));
       return false;
     }
     out = node.get<std::string>();
@@ -124,12 +97,13 @@ void read_seeds(const Json& node, const std::string& path, SuiteGroup& group, Re
                                std::to_string(kMaxSuiteWorlds) + ")");
     for (std::size_t i = 0; i < node.size(); ++i) {
       if (!node[i].is_number_unsigned()) {
-        r.error(join(path, i), "expected a seed (a whole number >= 0), found " + describe(node[i]));
+        r.error(common::json_pointer_join(path, i), "expected a seed (a whole number >= 0), found " +
+                                                        common::detail::describe_json_value(node[i], true));
         continue;
       }
       const std::uint64_t seed = node[i].get<std::uint64_t>();
       if (std::find(group.seeds.begin(), group.seeds.end(), seed) != group.seeds.end()) {
-        r.error(join(path, i), "seed " + std::to_string(seed) + " is listed twice");
+        r.error(common::json_pointer_join(path, i), "seed " + std::to_string(seed) + " is listed twice");
         continue;
       }
       group.seeds.push_back(seed);
@@ -137,17 +111,21 @@ void read_seeds(const Json& node, const std::string& path, SuiteGroup& group, Re
     return;
   }
   if (!node.is_object())
-    return r.error(path, "expected a list of seeds or {\"first\": S, \"count\": N}, found " + describe(node));
+    return r.error(path, "expected a list of seeds or {\"first\": S, \"count\": N}, found " +
+                             common::detail::describe_json_value(node, true));
   r.unknown_members(node, path, {"first", "count"});
   const Json* first = r.member(node, path, "first", true);
   const Json* count = r.member(node, path, "count", true);
   if (!first || !count) return;
   if (!first->is_number_unsigned())
-    return r.error(join(path, "first"), "expected a whole number >= 0, found " + describe(*first));
+    return r.error(
+        common::json_pointer_join(path, "first"),
+        "expected a whole number >= 0, found " + common::detail::describe_json_value(*first, true));
   if (!count->is_number_unsigned() || count->get<std::uint64_t>() < 1 ||
       count->get<std::uint64_t>() > kMaxSuiteWorlds)
-    return r.error(join(path, "count"), "expected a whole number in [1, " + std::to_string(kMaxSuiteWorlds) +
-                                            "], found " + describe(*count));
+    return r.error(common::json_pointer_join(path, "count"),
+                   "expected a whole number in [1, " + std::to_string(kMaxSuiteWorlds) + "], found " +
+                       common::detail::describe_json_value(*count, true));
   const std::uint64_t from = first->get<std::uint64_t>(), n = count->get<std::uint64_t>();
   if (from > UINT64_MAX - (n - 1)) return r.error(path, "the seeds run past the largest seed (2^64 - 1)");
   for (std::uint64_t k = 0; k < n; ++k) group.seeds.push_back(from + k);
@@ -155,19 +133,22 @@ void read_seeds(const Json& node, const std::string& path, SuiteGroup& group, Re
 
 void read_group(const Json& node, const std::string& path, const std::filesystem::path& base, Suite& suite,
                 Reader& r) {
-  if (!node.is_object()) return r.error(path, "expected a group (an object), found " + describe(node));
+  if (!node.is_object())
+    return r.error(path,
+                   "expected a group (an object), found " + common::detail::describe_json_value(node, true));
   SuiteGroup group;
   group.json_path = path;
   r.unknown_members(node, path, {"name", "difficulty", "generator", "settings", "seeds", "scenario"});
   if (const Json* name = r.member(node, path, "name", true)) {
-    if (r.name(*name, join(path, "name"), group.name)) {
+    if (r.name(*name, common::json_pointer_join(path, "name"), group.name)) {
       for (const SuiteGroup& other : suite.groups)
         if (other.name == group.name)
-          r.error(join(path, "name"), "another group is also named \"" + group.name + "\"");
+          r.error(common::json_pointer_join(path, "name"),
+                  "another group is also named \"" + group.name + "\"");
     }
   }
   if (const Json* difficulty = r.member(node, path, "difficulty", false))
-    r.name(*difficulty, join(path, "difficulty"), group.difficulty);
+    r.name(*difficulty, common::json_pointer_join(path, "difficulty"), group.difficulty);
   const Json* generator = r.member(node, path, "generator", false);
   const Json* scenario = r.member(node, path, "scenario", false);
   if ((generator != nullptr) == (scenario != nullptr)) {
@@ -180,12 +161,13 @@ void read_group(const Json& node, const std::string& path, const std::filesystem
     for (const char* key : {"settings", "seeds"})
       if (node.contains(key))
         r.errors.push_back(
-            {join(path, key), join(path, key), true,
+            {common::json_pointer_join(path, key), common::json_pointer_join(path, key), true,
              "\"" + std::string(key) + "\" belongs to generated groups, not to a scenario file"});
     std::string file;
-    if (r.string(*scenario, join(path, "scenario"), file)) {
+    if (r.string(*scenario, common::json_pointer_join(path, "scenario"), file)) {
       if (file.empty())
-        r.error(join(path, "scenario"), "expected a scenario file's path, found an empty string");
+        r.error(common::json_pointer_join(path, "scenario"),
+                "expected a scenario file's path, found an empty string");
       else
         group.scenario = resolve_path(file, base);
     }
@@ -193,7 +175,7 @@ void read_group(const Json& node, const std::string& path, const std::filesystem
     return;
   }
   std::string kind_name;
-  if (r.string(*generator, join(path, "generator"), kind_name)) {
+  if (r.string(*generator, common::json_pointer_join(path, "generator"), kind_name)) {
     group.generator = generator_kind(kind_name);
     if (!group.generator) {
       std::vector<std::string> names;
@@ -202,18 +184,19 @@ void read_group(const Json& node, const std::string& path, const std::filesystem
           "unknown generator \"" + kind_name + "\": expected one of \"maze\", \"barn\", \"room\"";
       const std::string suggestion = dsl::closest_name(kind_name, std::span<const std::string>(names));
       if (!suggestion.empty()) message += "; did you mean \"" + suggestion + "\"?";
-      r.error(join(path, "generator"), message);
+      r.error(common::json_pointer_join(path, "generator"), message);
     }
   }
   if (const Json* settings = r.member(node, path, "settings", false)) {
-    const std::string settings_path = join(path, "settings");
+    const std::string settings_path = common::json_pointer_join(path, "settings");
     if (!settings->is_object()) {
-      r.error(settings_path, "expected an object of generator settings, found " + describe(*settings));
+      r.error(settings_path, "expected an object of generator settings, found " +
+                                 common::detail::describe_json_value(*settings, true));
     } else if (group.generator) {
       std::vector<std::string> known;
       for (const GeneratorSetting& s : generator_settings(*group.generator)) known.emplace_back(s.name);
       for (const auto& [key, value] : settings->items()) {
-        const std::string setting_path = join(settings_path, key);
+        const std::string setting_path = common::json_pointer_join(settings_path, key);
         if (std::find(known.begin(), known.end(), key) == known.end()) {
           std::string message = "the " + kind_name + " generator has no setting \"" + key + "\"";
           const std::string suggestion = dsl::closest_name(key, std::span<const std::string>(known));
@@ -222,7 +205,8 @@ void read_group(const Json& node, const std::string& path, const std::filesystem
           continue;
         }
         if (!value.is_number()) {
-          r.error(setting_path, "expected a number, found " + describe(value));
+          r.error(setting_path,
+                  "expected a number, found " + common::detail::describe_json_value(value, true));
           continue;
         }
         const double number = value.get<double>();
@@ -235,21 +219,22 @@ void read_group(const Json& node, const std::string& path, const std::filesystem
     }
   }
   if (const Json* seeds = r.member(node, path, "seeds", true))
-    read_seeds(*seeds, join(path, "seeds"), group, r);
+    read_seeds(*seeds, common::json_pointer_join(path, "seeds"), group, r);
   suite.groups.push_back(std::move(group));
 }
 
 template <class T, class Check>
 void read_list(const Json& node, const std::string& path, std::vector<T>& out, Reader& r, Check check) {
-  if (!node.is_array()) return r.error(path, "expected an array, found " + describe(node));
+  if (!node.is_array())
+    return r.error(path, "expected an array, found " + common::detail::describe_json_value(node, true));
   if (node.empty()) return r.error(path, "expected at least one value");
   if (node.size() > 100) return r.error(path, "too many values (at most 100)");
   std::vector<T> values;
   for (std::size_t i = 0; i < node.size(); ++i) {
-    std::optional<T> value = check(node[i], join(path, i));
+    std::optional<T> value = check(node[i], common::json_pointer_join(path, i));
     if (!value) continue;
     if (std::find(values.begin(), values.end(), *value) != values.end()) {
-      r.error(join(path, i), "listed twice");
+      r.error(common::json_pointer_join(path, i), "listed twice");
       continue;
     }
     values.push_back(*value);
@@ -295,7 +280,8 @@ SuiteLoad parse_suite(std::string_view text, const std::string& file_name,
   suite.name = std::filesystem::path(file_name).stem().string();
   suite.text = std::string(text);
   if (!document.is_object()) {
-    r.error("", "a suite must be a JSON object, found " + describe(document));
+    r.error("",
+            "a suite must be a JSON object, found " + common::detail::describe_json_value(document, true));
   } else {
     r.unknown_members(
         document, "",
@@ -323,27 +309,30 @@ SuiteLoad parse_suite(std::string_view text, const std::string& file_name,
       read_list(*mu, "/mu", suite.mu, r,
                 [&](const Json& node, const std::string& path) -> std::optional<double> {
                   if (!node.is_number() || !(node.get<double>() > 0.0 && node.get<double>() <= 2.0)) {
-                    r.error(path, "expected a friction coefficient in (0, 2], found " + describe(node));
+                    r.error(path, "expected a friction coefficient in (0, 2], found " +
+                                      common::detail::describe_json_value(node, true));
                     return std::nullopt;
                   }
                   return node.get<double>();
                 });
     if (const Json* speed = r.member(document, "", "nominal_speed", false)) {
       if (!speed->is_number() || !(speed->get<double>() > 0.0 && speed->get<double>() <= 10.0))
-        r.error("/nominal_speed", "expected a speed in (0, 10] m/s, found " + describe(*speed));
+        r.error("/nominal_speed", "expected a speed in (0, 10] m/s, found " +
+                                      common::detail::describe_json_value(*speed, true));
       else
         suite.nominal_speed = speed->get<double>();
     }
     if (const Json* groups = r.member(document, "", "groups", true)) {
       if (!groups->is_array()) {
-        r.error("/groups", "expected an array of groups, found " + describe(*groups));
+        r.error("/groups",
+                "expected an array of groups, found " + common::detail::describe_json_value(*groups, true));
       } else if (groups->empty()) {
         r.error("/groups", "a suite needs at least one group");
       } else if (groups->size() > kMaxSuiteWorlds) {
         r.error("/groups", "too many groups (at most " + std::to_string(kMaxSuiteWorlds) + ")");
       } else {
         for (std::size_t i = 0; i < groups->size(); ++i)
-          read_group((*groups)[i], join("/groups", i), base_directory, suite, r);
+          read_group((*groups)[i], common::json_pointer_join("/groups", i), base_directory, suite, r);
         if (r.errors.empty() && suite.world_count() > kMaxSuiteWorlds)
           r.error("/groups", "the suite holds " + std::to_string(suite.world_count()) + " worlds; at most " +
                                  std::to_string(kMaxSuiteWorlds));

@@ -23,6 +23,19 @@ Diagnostic json_exception_diagnostic(std::string_view text, const std::string& f
 // Byte offset of the first number token outside strings that overflows a double, or nullopt.
 std::optional<std::size_t> find_overflowing_number(std::string_view text);
 
+// What a JSON value is, for "expected X, found Y": "null", "a boolean", "a number" (followed by
+// its text when `show_number`: "a number (1e3)"), "a string", "an array", "an object".
+template <class Json>
+std::string describe_json_value(const Json& value, bool show_number) {
+  if (value.is_null()) return "null";
+  if (value.is_boolean()) return "a boolean";
+  if (value.is_number()) return show_number ? "a number (" + value.dump() + ")" : "a number";
+  if (value.is_string()) return "a string";
+  if (value.is_array()) return "an array";
+  if (value.is_object()) return "an object";
+  return "a value";
+}
+
 template <class Json>
 struct JsonParse {
   std::optional<Json> document;     // set when the text parsed

@@ -56,27 +56,6 @@ std::vector<std::size_t> decoded_offsets(std::string_view text, std::size_t offs
   return offsets;
 }
 
-std::string type_name(const Json& value) {
-  switch (value.type()) {
-    case Json::value_t::null:
-      return "null";
-    case Json::value_t::boolean:
-      return "a boolean";
-    case Json::value_t::number_integer:
-    case Json::value_t::number_unsigned:
-    case Json::value_t::number_float:
-      return "a number";
-    case Json::value_t::string:
-      return "a string";
-    case Json::value_t::array:
-      return "an array";
-    case Json::value_t::object:
-      return "an object";
-    default:
-      return "a value";
-  }
-}
-
 // Exact text of a JSON number (the shortest that reads back as the same double).
 std::string number_text(const Json& value) {
   if (value.is_number_integer()) return std::to_string(value.get<std::int64_t>());
@@ -97,7 +76,7 @@ class JsonReader {
       error("",
             "a JSON rulebase is an object ({\"inputs\": [...], \"outputs\": [...], \"rule_blocks\": [...]}), "
             "found " +
-                type_name(root));
+                common::detail::describe_json_value(root, false));
       return std::nullopt;
     }
     if (!root.contains("inputs") && !root.contains("outputs") && !root.contains("rule_blocks")) {
@@ -207,8 +186,8 @@ class JsonReader {
       return nullptr;
     }
     if (!is(*it, kind)) {
-      error(child,
-            "expected " + std::string(kind_name(kind)) + " for \"" + key + "\", found " + type_name(*it));
+      error(child, "expected " + std::string(kind_name(kind)) + " for \"" + key + "\", found " +
+                       common::detail::describe_json_value(*it, false));
       return nullptr;
     }
     return &*it;
@@ -241,7 +220,7 @@ class JsonReader {
   std::optional<VariableSpec> read_variable(const Json& object, const std::string& pointer, bool output) {
     if (!object.is_object()) {
       error(pointer, std::string("expected an object for an ") + (output ? "output" : "input") +
-                         " variable, found " + type_name(object));
+                         " variable, found " + common::detail::describe_json_value(object, false));
       return std::nullopt;
     }
     std::vector<std::string> known{"name", "description", "enabled", "range", "lock_range", "terms"};
@@ -297,7 +276,7 @@ class JsonReader {
   std::optional<TermSpec> read_term(const Json& object, const std::string& pointer) {
     if (!object.is_object()) {
       error(pointer, "expected an object for a term ({\"name\", \"type\", \"parameters\"}), found " +
-                         type_name(object));
+                         common::detail::describe_json_value(object, false));
       return std::nullopt;
     }
     keys(object, pointer, {"name", "type", "parameters", "height"});
@@ -318,7 +297,8 @@ class JsonReader {
     for (std::size_t i = 0; i < parameters->size(); ++i) {
       const std::string p = pointer + "/parameters/" + std::to_string(i);
       if (!(*parameters)[i].is_number()) {
-        error(p, "expected a number for a term parameter, found " + type_name((*parameters)[i]));
+        error(p, "expected a number for a term parameter, found " +
+                     common::detail::describe_json_value((*parameters)[i], false));
         t.reported = true;
         continue;
       }
@@ -344,7 +324,8 @@ class JsonReader {
 
   std::optional<RuleBlockSpec> read_block(const Json& object, const std::string& pointer) {
     if (!object.is_object()) {
-      error(pointer, "expected an object for a rule block, found " + type_name(object));
+      error(pointer, "expected an object for a rule block, found " +
+                         common::detail::describe_json_value(object, false));
       return std::nullopt;
     }
     keys(object, pointer,
@@ -423,7 +404,7 @@ class JsonReader {
           if (!text_value) continue;
         } else if (!entry.is_string()) {
           error(p, "expected a rule (a string, or {\"rule\": \"...\", \"enabled\": false}), found " +
-                       type_name(entry));
+                       common::detail::describe_json_value(entry, false));
           continue;
         }
         rule.text = text_value->get<std::string>();
