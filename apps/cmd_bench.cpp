@@ -68,17 +68,18 @@ std::unique_ptr<BenchInputs> load_bench_inputs(const std::string& suite_path, co
   if (!rulebase.empty()) inputs->suite.rulebase = absolute_path(rulebase);
 
   std::optional<LoadedNavigator> loaded =
-      load_navigator({suite_path, "suite", inputs->suite.vehicle, inputs->suite.rulebase, engine}, err);
+      load_navigator({suite_path, "suite", inputs->suite.vehicle, inputs->suite.rulebase, "", engine}, err);
   if (!loaded) return nullptr;
   inputs->vehicle = std::move(loaded->vehicle);
   inputs->rulebase = std::move(loaded->rulebase);
   inputs->navigator = std::move(loaded->navigator);
+  inputs->navigation = std::move(loaded->navigation);
   inputs->footprint = sim::footprint_of(inputs->vehicle);
   const std::string backend = loaded->engine;
   sim::BatchContext& c = inputs->context;
   c.vehicle = &inputs->vehicle;
   c.navigator = inputs->navigator.get();
-  c.binding = loaded->binding;
+  c.navigation = inputs->navigation.get();
   for (const auto& [name, kind] : sim::engine_names())
     if (name == backend) c.engine = kind;
   c.nominal_speed = inputs->suite.nominal_speed;

@@ -26,6 +26,7 @@ struct BenchInputs {
   vehicle::Params vehicle;
   LoadedRulebase rulebase;
   std::unique_ptr<fuzzy::Evaluator> navigator;
+  std::unique_ptr<nav::Navigator> navigation;
   sim::BatchContext context;
   sim::Footprint footprint;
   // --integrator: every world's scenario gets it (absent: each world keeps its own).

@@ -182,6 +182,8 @@ std::string report_html(const CompareOptions& o, const PreparedRun& prepared,
       {"scenario", o.scenario},
       {"description", s.description},
       {"rulebase", prepared.rulebase().path},
+      {"navigator",
+       prepared.loaded.navigator_path.empty() ? "the paper's (built in)" : prepared.loaded.navigator_path},
       {"engine", std::string(sim::name_of(s.engine))},
       {"floor mu", report::format_number(s.ground.mu, 2) + (o.overrides.mu ? " (--mu)" : "")},
       {"vehicle", s.vehicle.empty() ? "built-in Table A1" : s.vehicle},
@@ -240,7 +242,8 @@ int run_compare(const CompareOptions& o) {
 
   const std::filesystem::path out(o.out);
   sim::ensure_directory(out);
-  for (const ControllerRun& run : runs) sim::write_run_outputs(out / run.name, run.scenario, run.result);
+  for (const ControllerRun& run : runs)
+    sim::write_run_outputs(out / run.name, run.scenario, run.result, &prepared->loaded.navigation->spec);
   const std::vector<std::pair<std::string, const sim::Metrics*>> metrics{
       {"kinematic", &runs[0].result.metrics}, {"dynamic", &runs[1].result.metrics}};
   const std::string comparison = sim::comparison_json(metrics);
@@ -274,7 +277,10 @@ const CommandRegistration registration{Command{
       sub.add_option("--mu", o->overrides.mu,
                      "Floor friction in " + mu_range_text() +
                          ": the floor gets M and every zone's mu is scaled by M / the floor's mu");
-      sub.add_option("--rulebase", o->overrides.rulebase, "Rulebase file (default: the scenario's)");
+      sub.add_option("--rulebase", o->overrides.rulebase,
+                     "Rulebase file (default: the navigator's given by --navigator, else the scenario's)");
+      sub.add_option("--navigator", o->overrides.navigator,
+                     "Navigator file (docs/navigation.md; default: the scenario's, else the paper's)");
       sub.add_option("--engine", o->overrides.engine,
                      "Fuzzy engine: native or fuzzylite (default: the scenario's)");
       sub.add_option("--integrator", o->overrides.integrator,

@@ -37,7 +37,7 @@ sim::RunSetup PreparedRun::setup(const sim::Scenario* with) const {
   s.world = world.get();
   s.vehicle = &loaded.vehicle;
   s.navigator = loaded.navigator.get();
-  s.binding = loaded.binding;
+  s.navigation = loaded.navigation.get();
   return s;
 }
 
@@ -66,7 +66,20 @@ std::optional<sim::Scenario> load_resolved_scenario(const std::string& path, con
     if (name == o.engine) scenario.engine = kind;
   for (const auto& [name, kind] : sim::integrator_names())
     if (name == o.integrator) scenario.timing.integrator = kind;
-  if (!o.rulebase.empty()) scenario.rulebase = o.rulebase;
+  // The navigator and the rulebase (docs/navigation.md: a flag beats a file, a rulebase beats
+  // a navigator's rulebase).
+  std::optional<nav::NavigatorSpec> flag_navigator, file_navigator;
+  if (!o.navigator.empty()) {
+    flag_navigator = read_navigator_or_report(o.navigator, err);
+    if (!flag_navigator) return std::nullopt;
+    scenario.navigator = absolute_path(o.navigator);
+  } else if (!scenario.navigator.empty() && scenario.rulebase.empty() && o.rulebase.empty()) {
+    file_navigator = read_navigator_or_report(scenario.navigator, err);
+    if (!file_navigator) return std::nullopt;
+  }
+  scenario.rulebase = choose_rulebase(o.rulebase.empty() ? std::string() : absolute_path(o.rulebase),
+                                      flag_navigator ? &*flag_navigator : nullptr, scenario.rulebase,
+                                      file_navigator ? &*file_navigator : nullptr);
   if (o.mu) sim::apply_mu_override(scenario, *o.mu);
   return scenario;
 }
@@ -79,7 +92,7 @@ std::optional<PreparedRun> prepare_run(const std::string& scenario_path, const R
   p.scenario = std::move(*scenario);
   std::optional<LoadedNavigator> loaded =
       load_navigator({scenario_path, "scenario", p.scenario.vehicle, p.scenario.rulebase,
-                      std::string(sim::name_of(p.scenario.engine))},
+                      p.scenario.navigator, std::string(sim::name_of(p.scenario.engine))},
                      err);
   if (!loaded) return std::nullopt;
   p.loaded = std::move(*loaded);
@@ -108,6 +121,7 @@ struct RunCommandOptions {
   RunOverrides overrides;
   std::string out;
   bool dump_scenario = false;
+  bool dump_navigator = false;
   bool require_goal = false;
 };
 
@@ -118,25 +132,34 @@ int run_command(const RunCommandOptions& o) {
     std::cout << sim::to_json_text(*scenario);
     return kSuccess;
   }
-  if (o.out.empty()) throw UsageError{"--out DIR is required (or --dump-scenario)"};
+  if (o.out.empty() && !o.dump_navigator) throw UsageError{"--out DIR is required (or --dump-scenario)"};
   const std::optional<PreparedRun> prepared = prepare_run(o.scenario, o.overrides, std::cerr);
   if (!prepared) return kFailure;
+  if (o.dump_navigator) {
+    std::cout << nav::to_json_text(prepared->loaded.navigation->spec);
+    return kSuccess;
+  }
 
   sim::RunOptions options;
   options.regions = prepared->regions;
   const sim::RunResult result = sim::run(prepared->setup(), options);
   const std::filesystem::path out(o.out);
-  sim::write_run_outputs(out, prepared->scenario, result);
+  sim::write_run_outputs(out, prepared->scenario, result, &prepared->loaded.navigation->spec);
 
   const sim::Metrics& m = result.metrics;
-  std::printf("run: %s, controller %s, engine %s\n", o.scenario.c_str(), m.controller.c_str(),
-              m.engine.c_str());
+  std::printf("run: %s, navigator %s, rulebase %s, controller %s, engine %s\n", o.scenario.c_str(),
+              m.navigator.c_str(), prepared->rulebase().path.c_str(), m.controller.c_str(), m.engine.c_str());
   std::printf("%s\n", outcome_line(m).c_str());
+  if (prepared->loaded.navigation->has_layers())
+    std::printf(
+        "navigation: %ld replans (%.1f ms planning, %.1f ms mapping), %ld recoveries, %ld map cells known\n",
+        m.replans, 1e3 * m.planning_cpu_s, 1e3 * m.mapping_cpu_s, m.recoveries, m.map_cells_known);
   std::printf("simulated %.2f s in %.1f ms (real-time factor %.0f; CPU time %.1f ms, %.0f times real time)\n",
               m.sim_time_s, 1e3 * m.wall_time_s, m.real_time_factor, 1e3 * m.cpu_time_s,
               m.cpu_time_s > 0.0 ? m.sim_time_s / m.cpu_time_s : 0.0);
-  std::printf("wrote %s, %s, %s\n", (out / "metrics.json").string().c_str(),
-              (out / "trace.csv").string().c_str(), (out / "scenario.json").string().c_str());
+  std::printf("wrote %s, %s, %s, %s\n", (out / "metrics.json").string().c_str(),
+              (out / "trace.csv").string().c_str(), (out / "scenario.json").string().c_str(),
+              (out / "navigator.json").string().c_str());
   if (o.require_goal && !m.reached_goal) {
     std::fprintf(stderr, "fuzzynav run: error: the robot did not reach the goal (%s)\n",
                  std::string(sim::name_of(m.end_reason)).c_str());
@@ -153,7 +176,10 @@ const CommandRegistration registration{Command{
       sub.add_option("scenario", o->scenario, "Scenario file (JSON, docs/scenario-format.md)")->required();
       sub.add_option("--controller", o->overrides.controller,
                      "kinematic or dynamic (default: the scenario's)");
-      sub.add_option("--rulebase", o->overrides.rulebase, "Rulebase file (default: the scenario's)");
+      sub.add_option("--rulebase", o->overrides.rulebase,
+                     "Rulebase file (default: the navigator's given by --navigator, else the scenario's)");
+      sub.add_option("--navigator", o->overrides.navigator,
+                     "Navigator file (docs/navigation.md; default: the scenario's, else the paper's)");
       sub.add_option("--mu", o->overrides.mu,
                      "Floor friction in " + mu_range_text() +
                          ": the floor gets M and every zone's mu is scaled by M / the floor's mu");
@@ -165,6 +191,8 @@ const CommandRegistration registration{Command{
       add_output_option(sub, o->out, "Output directory: metrics.json, trace.csv, scenario.json");
       sub.add_flag("--dump-scenario", o->dump_scenario,
                    "Print the resolved scenario (every default filled in, overrides applied) and exit");
+      sub.add_flag("--dump-navigator", o->dump_navigator,
+                   "Print the navigator the run would use (every default filled in) and exit");
       sub.add_flag("--require-goal", o->require_goal,
                    "Exit with status 1 when the robot does not reach the goal");
       return [o] { return run_command(*o); };

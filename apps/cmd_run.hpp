@@ -20,7 +20,8 @@ namespace fuzzynav::app {
 
 struct RunOverrides {
   std::string controller;  // empty: the scenario's
-  std::string rulebase;    // empty: the scenario's
+  std::string rulebase;    // empty: the scenario's (or the navigator's)
+  std::string navigator;   // empty: the scenario's (none: the paper's navigator)
   std::string engine;      // empty: the scenario's
   std::string integrator;  // empty: the scenario's
   std::optional<double> mu;
@@ -44,8 +45,9 @@ struct PreparedRun {
 // integrator, mu not in (0, 2]).
 void check_overrides(const RunOverrides& overrides);
 
-// Loads the scenario and applies the overrides (nothing else): std::nullopt after printing the
-// diagnostics to `err`.
+// Loads the scenario and applies the overrides, the rulebase by the precedence of
+// choose_rulebase (reading the navigator files for their rulebases): std::nullopt after
+// printing the diagnostics to `err`.
 std::optional<sim::Scenario> load_resolved_scenario(const std::string& path, const RunOverrides& overrides,
                                                     std::ostream& err);
 

@@ -22,7 +22,7 @@ struct Loaded {
   vehicle::Params vehicle;
   fuzzy::EngineModel model;
   std::string fll;
-  sim::NavigatorBinding binding;
+  nav::Navigator navigation;
 };
 
 [[noreturn]] void fail(const std::string& message) {
@@ -45,9 +45,9 @@ const Loaded& labyrinth() {
     text << in.rdbuf();
     l.fll = text.str();
     l.model = fuzzy::model_from_fuzzylite(*fuzzy::fuzzylite_from_fll(l.fll, l.scenario.rulebase));
-    const sim::NavigatorBindingResult bound = sim::bind_navigator(l.model);
-    if (!bound.binding) fail(bound.error);
-    l.binding = *bound.binding;
+    nav::NavigatorBind bound = nav::bind_navigator(nav::paper_navigator(), l.model, l.scenario.rulebase);
+    if (!bound.navigator) fail(common::format(bound.diagnostics));
+    l.navigation = std::move(*bound.navigator);
     return l;
   }();
   return loaded;
@@ -64,7 +64,7 @@ void BM_PaperLabyrinth(benchmark::State& state) {
   const std::unique_ptr<fuzzy::Evaluator> navigator =
       fuzzy::make_evaluator(state.range(2) == 0 ? "native" : "fuzzylite", l.model, l.fll);
   const sim::World world(scenario);
-  sim::RunSetup setup{&scenario, &world, &l.vehicle, navigator.get(), l.binding};
+  sim::RunSetup setup{&scenario, &world, &l.vehicle, navigator.get(), &l.navigation};
   double simulated = 0.0, cpu = 0.0;
   bool reached = true;
   for (auto _ : state) {

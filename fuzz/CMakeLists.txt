@@ -78,6 +78,9 @@ fuzzynav_fuzz_target(eval_csv DICT dict/eval_csv.dict MAX_LEN 4096
 fuzzynav_fuzz_target(suite SOURCES fuzz_suite.cpp DICT dict/suite.dict MAX_LEN 16384
   LIBS fuzzynav::sim
   SEEDS scenarios/suites/*.json)
+fuzzynav_fuzz_target(navigator SOURCES fuzz_navigator.cpp DICT dict/navigator.dict MAX_LEN 16384
+  LIBS fuzzynav::nav fuzzynav::dsl
+  SEEDS scenarios/navigators/*.json tests/nav/data/errors/*.json)
 
 if(FUZZYNAV_FUZZ)
   set(fuzz_executables "")

@@ -35,7 +35,7 @@ using namespace fuzzynav;
 struct Navigator {
   fuzzy::EngineModel model;
   std::unique_ptr<fuzzy::Evaluator> evaluator;
-  sim::NavigatorBinding binding;
+  nav::Navigator navigation;
 };
 
 const Navigator& navigator() {
@@ -49,7 +49,7 @@ const Navigator& navigator() {
     Navigator n;
     n.model = *loaded.model;
     n.evaluator = fuzzy::make_evaluator("native", n.model);
-    n.binding = *sim::bind_navigator(n.model).binding;
+    n.navigation = *nav::bind_navigator(nav::paper_navigator(), n.model, path).navigator;
     return n;
   }();
   return instance;
@@ -88,7 +88,7 @@ void exercise_world_and_run(sim::Scenario scenario) {
   setup.world = &world;
   setup.vehicle = &run_params;
   setup.navigator = nav.evaluator.get();
-  setup.binding = nav.binding;
+  setup.navigation = &nav.navigation;
   sim::RunResult result;
   try {
     result = sim::run(setup);

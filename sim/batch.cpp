@@ -100,6 +100,7 @@ std::string run_fingerprint(const SuiteWorld& world, const BatchRun& run, const 
   Scenario scenario = run_scenario(world, run, context);
   scenario.rulebase.clear();  // the files' contents are in fingerprint_inputs, their paths do not matter
   scenario.vehicle.clear();
+  scenario.navigator.clear();
   std::uint64_t hash = fnv1a64(to_json_text(scenario));
   hash = fnv1a64(context.fingerprint_inputs, hash);
   hash = fnv1a64(mu_text(context.nominal_speed) + "|" + mu_text(world.optimal_path_length_m), hash);
@@ -114,7 +115,7 @@ RunResult run_one(const SuiteWorld& world, const BatchRun& run, const BatchConte
   setup.world = &geometry;
   setup.vehicle = context.vehicle;
   setup.navigator = context.navigator;
-  setup.binding = context.binding;
+  setup.navigation = context.navigation;
   RunOptions options;
   options.record_trace = trace;
   options.regions = regions_from_metadata(scenario);

@@ -70,8 +70,8 @@ bool in_shard(std::string_view key, unsigned shard, unsigned shard_count);
 // What every run of a bench shares (const; must outlive the runs).
 struct BatchContext {
   const vehicle::Params* vehicle = nullptr;
-  const fuzzy::Evaluator* navigator = nullptr;  // a prototype: each run clones it
-  NavigatorBinding binding;
+  const fuzzy::Evaluator* navigator = nullptr;  // the rulebase's evaluator, a prototype: each run clones it
+  const nav::Navigator* navigation = nullptr;   // the compiled navigator
   EngineKind engine = EngineKind::Native;
   double nominal_speed = kNominalSpeed;
   // The inputs a run's metrics depend on besides the world (the rulebase file's text, the

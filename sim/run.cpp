@@ -19,65 +19,6 @@ namespace fuzzynav::sim {
 // ---------------------------------------------------------------------------------------------
 // Connecting the parts
 
-NavigatorBindingResult bind_navigator(const fuzzy::EngineModel& model) {
-  NavigatorBindingResult result;
-  auto list = [](const auto& variables) {
-    std::string names;
-    for (const auto& v : variables) names += (names.empty() ? "" : ", ") + v.name;
-    return names.empty() ? std::string("none") : names;
-  };
-  std::string expected;
-  for (std::string_view name : kNavigatorInputNames)
-    expected += (expected.empty() ? "" : ", ") + std::string(name);
-  NavigatorBinding b;
-  b.input_count = model.inputs.size();
-  b.output_count = model.outputs.size();
-  if (model.inputs.size() != kNavigatorInputNames.size()) {
-    result.error = "the rulebase must have the navigator's six inputs (" + expected + "); it has " +
-                   std::to_string(model.inputs.size()) + ": " + list(model.inputs);
-    return result;
-  }
-  for (std::size_t i = 0; i < kNavigatorInputNames.size(); ++i) {
-    const auto it =
-        std::find_if(model.inputs.begin(), model.inputs.end(),
-                     [&](const fuzzy::InputVariable& v) { return v.name == kNavigatorInputNames[i]; });
-    if (it == model.inputs.end()) {
-      result.error = "the rulebase has no input '" + std::string(kNavigatorInputNames[i]) +
-                     "' (the navigator's inputs are " + expected + "; it has " + list(model.inputs) + ")";
-      return result;
-    }
-    b.input_index[i] = static_cast<std::size_t>(it - model.inputs.begin());
-  }
-  auto output = [&](std::string_view name, std::size_t& index) {
-    const auto it = std::find_if(model.outputs.begin(), model.outputs.end(),
-                                 [&](const fuzzy::OutputVariable& v) { return v.name == name; });
-    if (it == model.outputs.end()) {
-      result.error = "the rulebase has no output '" + std::string(name) +
-                     "' (the navigator's outputs are speed, yawrate; it has " + list(model.outputs) + ")";
-      return false;
-    }
-    index = static_cast<std::size_t>(it - model.outputs.begin());
-    return true;
-  };
-  if (!output("speed", b.speed_output) || !output("yawrate", b.yaw_rate_output)) return result;
-  const fuzzy::InputVariable& course = model.inputs[b.input_index[0]];
-  const fuzzy::InputVariable& front = model.inputs[b.input_index[1]];
-  const fuzzy::InputVariable& motion = model.inputs[b.input_index[5]];
-  b.ranges.course_max = std::min(std::abs(course.minimum), std::abs(course.maximum));
-  b.ranges.proximity_max = front.maximum;
-  b.ranges.motion_min = motion.minimum;
-  b.ranges.motion_max = motion.maximum;
-  if (!(b.ranges.course_max > 0.0) || !(b.ranges.proximity_max > 0.0) ||
-      !(b.ranges.motion_min < b.ranges.motion_max)) {
-    result.error =
-        "the rulebase's input ranges cannot hold the navigator's inputs (course must span 0, "
-        "proximityFwd must reach above 0, motion must have min < max)";
-    return result;
-  }
-  result.binding = b;
-  return result;
-}
-
 Footprint footprint_of(const vehicle::Params& params) {
   return {params.footprint.front, params.footprint.rear, params.footprint.half_width};
 }
@@ -130,6 +71,10 @@ std::string_view name_of(EndReason reason) {
       return "stuck";
     case EndReason::Diverged:
       return "diverged";
+    case EndReason::Unreachable:
+      return "unreachable";
+    case EndReason::Stopped:
+      return "stopped";
   }
   return "unknown";
 }
@@ -219,18 +164,22 @@ struct Simulation::Impl {
   const Scenario& scenario;
   const World& world;
   const vehicle::Params& params;
-  const NavigatorBinding binding;
+  const nav::Navigator& navigation;
   const RunOptions options;
 
   // Owned.
-  std::unique_ptr<fuzzy::Evaluator> navigator;
+  std::unique_ptr<nav::NavigatorState> navigator;  // with its clone of the rulebase's evaluator
   std::unique_ptr<control::Controller> controller;
   Footprint footprint;
-  RangeSensors sensors;
+  std::unique_ptr<SectorArray> sectors;  // the navigator's sectors
+  std::unique_ptr<SectorArray>
+      metric_sectors;  // the scenario's side sectors, when the navigator has none like them
+  std::unique_ptr<Scanner> scanner;
   LocalQuery contact_query;
   LocalQuery clearance_query;
   Random sensor_noise;
   Random localisation_noise;
+  Random scan_noise;
   std::vector<vehicle::Ground> zone_grounds;  // index = World zone index
   vehicle::Ground base_ground;
 
@@ -243,8 +192,13 @@ struct Simulation::Impl {
   long stuck_every = 1;  // navigation periods per stuck sample
   long stuck_span = 0;   // samples per window
 
-  std::vector<double> fis_inputs;
-  std::vector<double> fis_outputs;
+  std::vector<SectorReading> sector_truth;
+  std::vector<double> sector_readings;  // with noise: what the navigator reads
+  std::vector<nav::RayReading> sector_rays;
+  std::vector<nav::RayReading> scan;
+  std::vector<SectorReading> metric_truth;
+  std::size_t left_sector = 0, right_sector = 0;  // in metric_truth (or sector_truth)
+  bool side_sectors_shared = false;               // the navigator reads the scenario's side sectors
   std::vector<Contact> contacts;
   std::vector<double> last_contact_time;  // per body
   std::vector<Vec2> stuck_ring;
@@ -257,22 +211,56 @@ struct Simulation::Impl {
       : scenario(*setup.scenario),
         world(*setup.world),
         params(*setup.vehicle),
-        binding(setup.binding),
+        navigation(*setup.navigation),
         options(std::move(run_options)),
         footprint(footprint_of(params)),
-        sensors(world, scenario.sensors, footprint),
         contact_query(world, footprint.bounding_radius(), 0.25),
         clearance_query(world, footprint.bounding_radius() + scenario.sensors.range, 0.25),
         sensor_noise(scenario.sensors.seed),
-        localisation_noise(scenario.localisation.seed) {
+        localisation_noise(scenario.localisation.seed),
+        scan_noise(setup.navigation->spec.scanner.seed) {
+    std::unique_ptr<fuzzy::Evaluator> evaluator;
     {
       const std::lock_guard<std::mutex> lock(g_clone_mutex);
-      navigator = setup.navigator->clone();
+      evaluator = setup.navigator->clone();
     }
-    if (navigator->input_count() != binding.input_count || navigator->output_count() != binding.output_count)
-      throw std::invalid_argument("the navigator's evaluator does not match its binding (" +
-                                  std::to_string(navigator->input_count()) + " inputs, " +
-                                  std::to_string(navigator->output_count()) + " outputs)");
+    const SensorSetup& sensor_setup = scenario.sensors;
+    nav::RunContext context;
+    context.start = {scenario.start.x, scenario.start.y, scenario.start.heading};
+    context.target = {scenario.target.x, scenario.target.y};
+    context.goal_radius = scenario.goal_radius;
+    context.footprint = {footprint.front, footprint.rear, footprint.half_width};
+    context.sensor_defaults = {0.0, sensor_setup.cone_width, sensor_setup.rays_per_sector, sensor_setup.range,
+                               sensor_setup.nothing_seen};
+    context.navigation_period = scenario.timing.navigation_period;
+    navigator = std::make_unique<nav::NavigatorState>(navigation, std::move(evaluator), context);
+
+    // The navigator's sectors; the centre-deviation metric reads the scenario's side sectors,
+    // from the navigator's readings when it has the same sectors (the paper's navigator does).
+    sectors = std::make_unique<SectorArray>(world, navigator->sectors(), footprint);
+    sector_truth.resize(sectors->size());
+    sector_readings.resize(sectors->size());
+    if (navigator->wants_sector_rays()) sector_rays.resize(sectors->ray_count());
+    if (const nav::ScannerSpec* spec = navigator->scanner()) {
+      scanner = std::make_unique<Scanner>(world, *spec);
+      scan.resize(scanner->ray_count());
+    }
+    nav::SectorGeometry left = context.sensor_defaults, right = context.sensor_defaults;
+    left.centre = kSectorCentres[static_cast<std::size_t>(Sector::Left)];
+    right.centre = kSectorCentres[static_cast<std::size_t>(Sector::Right)];
+    const auto found_left = std::find(navigator->sectors().begin(), navigator->sectors().end(), left);
+    const auto found_right = std::find(navigator->sectors().begin(), navigator->sectors().end(), right);
+    if (found_left != navigator->sectors().end() && found_right != navigator->sectors().end()) {
+      side_sectors_shared = true;
+      left_sector = static_cast<std::size_t>(found_left - navigator->sectors().begin());
+      right_sector = static_cast<std::size_t>(found_right - navigator->sectors().begin());
+    } else {
+      const nav::SectorGeometry sides[] = {left, right};
+      metric_sectors = std::make_unique<SectorArray>(world, sides, footprint);
+      metric_truth.resize(2);
+      left_sector = 0;
+      right_sector = 1;
+    }
     control::ControllerOptions controller_options;
     controller_options.initial_mu = params.nominal_friction;
     if (options.controller) controller_options = *options.controller;
@@ -299,8 +287,12 @@ struct Simulation::Impl {
     const long navigation_periods = step_limit / navigation_every + 2;
     trace_every = std::max(1L, navigation_periods / static_cast<long>(kMaxTraceRows) + 1);
     result.trace_period_s = static_cast<double>(trace_every * navigation_every) * dt;
-    if (options.record_trace)
-      result.trace.reserve(static_cast<std::size_t>(navigation_periods / trace_every + 3));
+    for (const std::string& name : navigation.input_names) result.input_names.push_back(name);
+    if (options.record_trace) {
+      const std::size_t rows = static_cast<std::size_t>(navigation_periods / trace_every + 3);
+      result.trace.reserve(rows);
+      result.trace_inputs.reserve(rows * navigation.input_count());
+    }
     result.collision_events.reserve(kMaxCollisionEvents);
 
     const double window_periods = scenario.stuck.window / scenario.timing.navigation_period;
@@ -308,8 +300,6 @@ struct Simulation::Impl {
     stuck_span = std::max(1L, std::lround(window_periods / static_cast<double>(stuck_every)));
     if (scenario.stuck.enabled) stuck_ring.assign(static_cast<std::size_t>(stuck_span + 1), Vec2{});
 
-    fis_inputs.assign(binding.input_count, 0.0);
-    fis_outputs.assign(binding.output_count, 0.0);
     // A footprint meets at most a few primitives at once; each gives at most two points.
     contacts.reserve(std::min<std::size_t>(2 * (world.segments().size() + world.circles().size()), 256));
     last_contact_time.assign(world.body_count(), -std::numeric_limits<double>::infinity());
@@ -319,7 +309,8 @@ struct Simulation::Impl {
 
     Metrics& m = result.metrics;
     m.controller = std::string(controller->name());
-    m.engine = std::string(navigator->backend());
+    m.engine = std::string(navigator->evaluator().backend());
+    m.navigator = navigation.spec.name;
     m.integrator = std::string(vehicle::name_of(integrator));
     m.diverged_variable.reserve(32);
     for (const Region& region : options.regions) m.regions.push_back({region.name});
@@ -350,14 +341,13 @@ struct Simulation::Impl {
     const double control_dt = static_cast<double>(control_every) * dt;
     const double clearance_cap = scenario.sensors.range;
     const bool noisy_sensors = scenario.sensors.noise_sigma > 0.0;
+    const bool want_rays = !sector_rays.empty();
     const LocalisationSetup& loc = scenario.localisation;
 
     control::NavigationCommand command;
     const vehicle::Ground* ground = &ground_under({state.x, state.y});
     controller->reset(control::measure(state, 0.0, ground->mu));
-    navigator->reset();
-
-    std::array<double, 6> last_fis_inputs{};
+    navigator->evaluator().reset();
     double min_clearance = clearance_cap;
     double clearance = clearance_cap;
     double center_sum_squares = 0.0;
@@ -386,13 +376,17 @@ struct Simulation::Impl {
       row.fx_right = right.fx, row.fx_left = left.fx;
       row.fy_right = right.fy, row.fy_left = left.fy;
       row.fz_right = right.fz, row.fz_left = left.fz;
-      row.fis_inputs = last_fis_inputs;
       row.speed_ref = command.speed, row.yaw_rate_ref = command.yaw_rate;
+      row.goal_x = navigator->goal().x, row.goal_y = navigator->goal().y;
+      row.nav_state = navigator->mode();
       row.mu = ground->mu;
       row.mu_estimate = controller->mu_estimate();
       row.clearance = clearance;
       row.contacts = last_contact_count;
-      if (result.trace.size() < result.trace.capacity()) result.trace.push_back(row);
+      if (result.trace.size() < result.trace.capacity()) {
+        result.trace.push_back(row);
+        for (double value : navigator->inputs()) result.trace_inputs.push_back(value);
+      }
     };
 
     EndReason end = EndReason::TimeLimit;
@@ -404,33 +398,58 @@ struct Simulation::Impl {
       const bool control_step = k % control_every == 0;
 
       if (navigation_step) {
-        // The navigator sees the world through the sensors and itself through localisation.
+        if (t > options.stop_at) {
+          end = EndReason::Stopped;
+          break;
+        }
+        // The navigator sees the world through its sensors and itself through localisation.
         // The rays are cast once: the navigator gets the noisy readings, the centre-deviation
-        // metric the true ones (add_noise draws the same deviates read(pose, &noise) would).
-        const RangeReadings truth = sensors.read(pose, nullptr);
-        const RangeReadings readings = noisy_sensors ? sensors.add_noise(truth, sensor_noise) : truth;
+        // metric the true ones (add_noise draws the deviates a noisy read would).
+        sectors->read(pose, sector_truth);
+        if (want_rays) sectors->read_rays(pose, sector_rays);
+        if (noisy_sensors)
+          sectors->add_noise(sector_truth, scenario.sensors.noise_sigma, sensor_noise, sector_readings,
+                             sector_rays);
+        else
+          for (std::size_t i = 0; i < sector_truth.size(); ++i) sector_readings[i] = sector_truth[i].distance;
+        std::span<const nav::RayReading> scan_readings;
+        if (scanner && navigator->scan_due(t)) {
+          scanner->read(pose, scan, &scan_noise);
+          scan_readings = scan;
+        }
         Pose2 measured = pose;
         measured.x += localisation_noise.normal(loc.position_sigma);
         measured.y += localisation_noise.normal(loc.position_sigma);
         measured.heading += localisation_noise.normal(loc.heading_sigma);
         const double measured_speed = state.u + localisation_noise.normal(loc.speed_sigma);
-        const NavigatorInputs in =
-            navigator_inputs(measured, target, readings, measured_speed, binding.ranges);
-        last_fis_inputs = in.values();
-        for (std::size_t i = 0; i < last_fis_inputs.size(); ++i)
-          fis_inputs[binding.input_index[i]] = last_fis_inputs[i];
-        navigator->evaluate(fis_inputs, fis_outputs);
-        command.speed = fis_outputs[binding.speed_output];
-        command.yaw_rate = fis_outputs[binding.yaw_rate_output];
-        if (!std::isfinite(command.speed) || !std::isfinite(command.yaw_rate)) {
-          ++m.navigator_undefined;
-          if (!std::isfinite(command.speed)) command.speed = 0.0;
-          if (!std::isfinite(command.yaw_rate)) command.yaw_rate = 0.0;
+        nav::Observation observation;
+        observation.time = t;
+        observation.pose = {measured.x, measured.y, measured.heading};
+        observation.forward_speed = measured_speed;
+        observation.lateral_speed = state.v;
+        observation.yaw_rate = state.r;
+        observation.sectors = sector_readings;
+        observation.sector_rays = sector_rays;
+        observation.scan = scan_readings;
+        const nav::Command next = navigator->step(observation);
+        command.speed = next.speed;
+        command.yaw_rate = next.yaw_rate;
+        if (navigator->undefined()) ++m.navigator_undefined;
+        if (navigator->unreachable()) {
+          end = EndReason::Unreachable;
+          break;
         }
 
+        std::span<const SectorReading> truth = sector_truth;
+        if (!side_sectors_shared) {
+          metric_sectors->read(pose, metric_truth);
+          truth = metric_truth;
+        }
+        const SectorReading& left_truth = truth[left_sector];
+        const SectorReading& right_truth = truth[right_sector];
         // Centre of the corridor: from the side clearances, where both walls are in range.
-        if (truth[Sector::Left].seen && truth[Sector::Right].seen) {
-          const double deviation = 0.5 * (truth.left() - truth.right());
+        if (left_truth.seen && right_truth.seen) {
+          const double deviation = 0.5 * (left_truth.distance - right_truth.distance);
           center_sum_squares += deviation * deviation;
           ++m.center_deviation_samples;
           for (std::size_t i = 0; i < options.regions.size(); ++i)
@@ -587,6 +606,12 @@ struct Simulation::Impl {
                           ? std::sqrt(yaw_accel_sum_squares / static_cast<double>(yaw_accel_samples))
                           : 0.0;
     m.controller_faults = controller->numeric_faults();
+    const nav::NavigatorStats stats = navigator->stats();
+    m.replans = stats.replans;
+    m.planning_cpu_s = stats.planning_cpu_s;
+    m.mapping_cpu_s = stats.mapping_cpu_s;
+    m.recoveries = stats.recoveries;
+    m.map_cells_known = stats.map_cells_known;
     m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     m.real_time_factor = m.wall_time_s > 0.0 ? end_time / m.wall_time_s : 0.0;
     m.cpu_time_s = thread_cpu_seconds() - cpu_start;
@@ -595,8 +620,9 @@ struct Simulation::Impl {
 
 Simulation::Simulation(const RunSetup& setup, RunOptions options) {
   if (setup.scenario == nullptr || setup.world == nullptr || setup.vehicle == nullptr ||
-      setup.navigator == nullptr)
-    throw std::invalid_argument("a run needs a scenario, a world, the vehicle parameters and a navigator");
+      setup.navigator == nullptr || setup.navigation == nullptr)
+    throw std::invalid_argument(
+        "a run needs a scenario, a world, the vehicle parameters, a navigator and its rulebase's evaluator");
   impl_ = std::make_unique<Impl>(setup, std::move(options));
 }
 
@@ -609,6 +635,8 @@ const RunResult& Simulation::run() {
   }
   return impl_->result;
 }
+
+const nav::NavigatorState& Simulation::navigator_state() const { return *impl_->navigator; }
 
 RunResult Simulation::take_result() {
   run();

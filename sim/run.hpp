@@ -4,9 +4,10 @@
 // how each metric is defined.
 //
 // Threads: everything a run reads is shared and const (Scenario, World, vehicle::Params, the
-// navigator's prototype Evaluator); a Simulation owns everything it changes (vehicle state,
-// controller, its clone of the evaluator, sensors' caches, noise generators, traces). Any
-// number of Simulations may run at once on different threads over the same shared objects.
+// compiled navigator nav::Navigator and its rulebase's prototype Evaluator); a Simulation owns
+// everything it changes (vehicle state, controller, the nav::NavigatorState with its clone of
+// the evaluator, its map and planner, sensors' caches, noise generators, traces). Any number of
+// Simulations may run at once on different threads over the same shared objects.
 //
 // The step loop (Simulation::run) allocates nothing and throws nothing of its own: traces and
 // buffers are sized by the constructor from the time limit, and numeric faults end the run as
@@ -27,8 +28,9 @@
 #include "control/controller.hpp"
 #include "fuzzy_engine/evaluator.hpp"
 #include "fuzzy_engine/model.hpp"
+#include "nav/navigator.hpp"
+#include "nav/state.hpp"
 #include "sim/geometry.hpp"
-#include "sim/navigator_adapter.hpp"
 #include "sim/scenario.hpp"
 #include "sim/world.hpp"
 #include "vehicle/model.hpp"
@@ -37,26 +39,6 @@ namespace fuzzynav::sim {
 
 // ---------------------------------------------------------------------------------------------
 // Connecting the parts
-
-// Where the navigator's six inputs (kNavigatorInputNames) and its two outputs ("speed",
-// "yawrate") are in a rulebase model, and the input ranges the adapter clamps to.
-struct NavigatorBinding {
-  std::array<std::size_t, 6> input_index{};  // model input index of kNavigatorInputNames[i]
-  std::size_t speed_output = 0;
-  std::size_t yaw_rate_output = 0;
-  std::size_t input_count = 0;
-  std::size_t output_count = 0;
-  NavigatorInputRanges ranges;
-};
-
-struct NavigatorBindingResult {
-  std::optional<NavigatorBinding> binding;
-  std::string error;  // why the model cannot drive the robot (when binding is empty)
-};
-
-// The model must have exactly the six navigator inputs (in any order) and the outputs `speed`
-// and `yawrate` (others are allowed and ignored).
-NavigatorBindingResult bind_navigator(const fuzzy::EngineModel& model);
 
 // The footprint the world tests for contacts: the vehicle's outline (vehicle::Params::footprint,
 // same body-frame convention: extents from the mass centre, x forward, y left).
@@ -101,8 +83,11 @@ bool outputs_finite(const vehicle::Outputs& outputs);
 // ---------------------------------------------------------------------------------------------
 // Results
 
-enum class EndReason { GoalReached, TimeLimit, Stuck, Diverged };
-std::string_view name_of(EndReason reason);  // "goal_reached", "time_limit", "stuck", "diverged"
+// Unreachable: the navigator's planner found no path to the target in its map for its
+// `unreachable_after`. Stopped: RunOptions::stop_at ended the run (fuzzynav explain).
+enum class EndReason { GoalReached, TimeLimit, Stuck, Diverged, Unreachable, Stopped };
+// "goal_reached", "time_limit", "stuck", "diverged", "unreachable", "stopped"
+std::string_view name_of(EndReason reason);
 
 struct RegionDeviation {
   std::string name;
@@ -137,8 +122,15 @@ struct Metrics {
   std::vector<RegionDeviation> regions;
   long controller_faults = 0;    // control::Controller::numeric_faults()
   long navigator_undefined = 0;  // navigation periods with a non-finite navigator output (taken as 0)
+  // The navigation layers (nav/state.hpp; 0 without them).
+  long replans = 0;             // plans made or repaired because the map changed
+  double planning_cpu_s = 0.0;  // CPU time of the planner (not deterministic)
+  double mapping_cpu_s = 0.0;   // CPU time of the map updates (not deterministic)
+  long recoveries = 0;          // recovery attempts
+  long map_cells_known = 0;     // map cells observed at least once
   double diverged_time_s = std::numeric_limits<double>::quiet_NaN();
   std::string diverged_variable;  // e.g. "u" or "input.omega_right"; empty unless diverged
+  std::string navigator;          // the navigator's name
   std::string controller;         // "kinematic" / "dynamic"
   std::string engine;             // the evaluator's backend
   std::string integrator;         // "rk4" / "semi-implicit-euler"
@@ -155,12 +147,14 @@ struct TraceRow {
   double slip_right = 0.0, slip_left = 0.0;                 // slip ratios
   double slip_angle_right = 0.0, slip_angle_left = 0.0;     // rad
   double fx_right = 0.0, fx_left = 0.0, fy_right = 0.0, fy_left = 0.0, fz_right = 0.0, fz_left = 0.0;
-  std::array<double, 6> fis_inputs{};          // in kNavigatorInputNames order
-  double speed_ref = 0.0, yaw_rate_ref = 0.0;  // the navigator's outputs
+  // The rulebase's inputs are in RunResult::trace_inputs (this row's block).
+  double speed_ref = 0.0, yaw_rate_ref = 0.0;  // the navigator's commands
   double mu = 0.0;                             // floor under the robot
   double mu_estimate = 0.0;                    // the controller's
   double clearance = 0.0;                      // to the nearest wall or obstacle (capped at the sensor range)
   int contacts = 0;                            // contact points in the last physics step
+  double goal_x = 0.0, goal_y = 0.0;           // the goal the rulebase steered for (the sub-goal)
+  nav::NavMode nav_state = nav::NavMode::Track;
 };
 
 struct CollisionEvent {
@@ -172,6 +166,8 @@ struct CollisionEvent {
 struct RunResult {
   Metrics metrics;
   std::vector<TraceRow> trace;                   // one row per trace period, plus the final state
+  std::vector<std::string> input_names;          // the rulebase's inputs, in model order
+  std::vector<double> trace_inputs;              // per trace row, the rulebase's inputs (row-major)
   std::vector<CollisionEvent> collision_events;  // the first kMaxCollisionEvents collisions
   double trace_period_s = 0.0;
 };
@@ -190,8 +186,8 @@ struct RunSetup {
   const Scenario* scenario = nullptr;
   const World* world = nullptr;
   const vehicle::Params* vehicle = nullptr;
-  const fuzzy::Evaluator* navigator = nullptr;  // a prototype: the run clones it
-  NavigatorBinding binding;
+  const fuzzy::Evaluator* navigator = nullptr;  // the rulebase's evaluator, a prototype: the run clones it
+  const nav::Navigator* navigation = nullptr;   // the compiled navigator (features, outputs, layers)
 };
 
 struct RunOptions {
@@ -199,6 +195,8 @@ struct RunOptions {
   std::vector<Region> regions;  // extra centre-deviation figures (Metrics::regions)
   // The controller's options; absent: the defaults with initial_mu = the vehicle's nominal mu.
   std::optional<control::ControllerOptions> controller;
+  // The run stops (EndReason::Stopped) before the first navigation step after this time.
+  double stop_at = std::numeric_limits<double>::infinity();
 };
 
 class Simulation {
@@ -217,6 +215,8 @@ class Simulation {
   const RunResult& run();
   // run(), then the result moved out (the Simulation keeps an empty one).
   RunResult take_result();
+  // The navigator as the run left it (its map, its last path, the last step's features).
+  const nav::NavigatorState& navigator_state() const;
 
  private:
   struct Impl;

@@ -43,11 +43,17 @@ std::vector<MetricField> metric_fields(const Metrics& m) {
   f.push_back({"center_deviation_samples", m.center_deviation_samples});
   f.push_back({"controller_faults", m.controller_faults});
   f.push_back({"navigator_undefined", m.navigator_undefined});
+  f.push_back({"replans", m.replans});
+  f.push_back(number("planning_cpu_s", m.planning_cpu_s));
+  f.push_back(number("mapping_cpu_s", m.mapping_cpu_s));
+  f.push_back({"recoveries", m.recoveries});
+  f.push_back({"map_cells_known", m.map_cells_known});
   f.push_back(number("diverged_time_s", m.diverged_time_s));
   if (m.diverged_variable.empty())
     f.push_back({"diverged_variable", nullptr});
   else
     f.push_back({"diverged_variable", m.diverged_variable});
+  f.push_back({"navigator", m.navigator});
   f.push_back({"controller", m.controller});
   f.push_back({"engine", m.engine});
   f.push_back({"integrator", m.integrator});
@@ -55,7 +61,8 @@ std::vector<MetricField> metric_fields(const Metrics& m) {
 }
 
 bool is_wall_clock_metric(std::string_view name) {
-  return name == "wall_time_s" || name == "real_time_factor" || name == "cpu_time_s";
+  return name == "wall_time_s" || name == "real_time_factor" || name == "cpu_time_s" ||
+         name == "planning_cpu_s" || name == "mapping_cpu_s";
 }
 
 namespace {
@@ -111,7 +118,7 @@ std::string comparison_json(std::span<const std::pair<std::string, const Metrics
   return object.dump(2) + "\n";
 }
 
-std::vector<std::string> trace_columns() {
+std::vector<std::string> trace_columns(std::span<const std::string> input_names) {
   std::vector<std::string> columns{"t",
                                    "x",
                                    "y",
@@ -133,19 +140,22 @@ std::vector<std::string> trace_columns() {
                                    "fy_left",
                                    "fz_right",
                                    "fz_left"};
-  for (std::string_view name : kNavigatorInputNames) columns.emplace_back(name);
-  for (const char* name : {"speed_ref", "yaw_rate_ref", "mu", "mu_estimate", "clearance", "contacts"})
+  for (const std::string& name : input_names) columns.push_back(name);
+  for (const char* name : {"speed_ref", "yaw_rate_ref", "mu", "mu_estimate", "clearance", "contacts",
+                           "goal_x", "goal_y", "nav_state"})
     columns.emplace_back(name);
   return columns;
 }
 
 std::string trace_csv(const RunResult& result) {
   std::string out;
-  const std::vector<std::string> columns = trace_columns();
+  const std::vector<std::string> columns = trace_columns(result.input_names);
+  const std::size_t inputs = result.input_names.size();
   for (std::size_t i = 0; i < columns.size(); ++i) out += (i ? "," : "") + columns[i];
   out += '\n';
   out.reserve(out.size() + result.trace.size() * 36 * 12);
-  for (const TraceRow& r : result.trace) {
+  for (std::size_t row = 0; row < result.trace.size(); ++row) {
+    const TraceRow& r = result.trace[row];
     const double values[] = {r.t,
                              r.x,
                              r.y,
@@ -166,37 +176,51 @@ std::string trace_csv(const RunResult& result) {
                              r.fy_right,
                              r.fy_left,
                              r.fz_right,
-                             r.fz_left,
-                             r.fis_inputs[0],
-                             r.fis_inputs[1],
-                             r.fis_inputs[2],
-                             r.fis_inputs[3],
-                             r.fis_inputs[4],
-                             r.fis_inputs[5],
-                             r.speed_ref,
-                             r.yaw_rate_ref,
-                             r.mu,
-                             r.mu_estimate,
-                             r.clearance};
+                             r.fz_left};
     for (std::size_t i = 0; i < std::size(values); ++i) {
       if (i) out += ',';
       append_number(out, values[i]);
     }
+    for (std::size_t i = 0; i < inputs; ++i) {
+      out += ',';
+      const std::size_t at = row * inputs + i;
+      append_number(out, at < result.trace_inputs.size() ? result.trace_inputs[at] : 0.0);
+    }
+    const double tail[] = {r.speed_ref, r.yaw_rate_ref, r.mu, r.mu_estimate, r.clearance};
+    for (double value : tail) {
+      out += ',';
+      append_number(out, value);
+    }
     out += ',';
     out += std::to_string(r.contacts);
+    out += ',';
+    append_number(out, r.goal_x);
+    out += ',';
+    append_number(out, r.goal_y);
+    out += ',';
+    out += nav::name_of(r.nav_state);
     out += '\n';
   }
   return out;
 }
 
 void write_run_outputs(const std::filesystem::path& directory, const Scenario& resolved,
-                       const RunResult& result) {
+                       const RunResult& result, const nav::NavigatorSpec* navigator) {
   ensure_directory(directory);
-  // All three are complete strings before the first rename: a failure leaves the old files.
+  // All are complete strings before the first rename: a failure leaves the old files.
   const std::string metrics = metrics_json(result.metrics);
-  const std::string scenario = to_json_text(resolved, directory);
+  Scenario as_run = resolved;
+  std::string navigator_text;
+  if (navigator) {
+    navigator_text = nav::to_json_text(*navigator, directory);
+    std::error_code error;
+    const std::filesystem::path file = std::filesystem::absolute(directory / "navigator.json", error);
+    as_run.navigator = (error ? directory / "navigator.json" : file).lexically_normal().string();
+  }
+  const std::string scenario = to_json_text(as_run, directory);
   const std::string trace = result.trace.empty() ? std::string() : trace_csv(result);
   if (!trace.empty()) write_file_atomic(directory / "trace.csv", trace);
+  if (navigator) write_file_atomic(directory / "navigator.json", navigator_text);
   write_file_atomic(directory / "scenario.json", scenario);
   write_file_atomic(directory / "metrics.json", metrics);
 }

@@ -53,13 +53,15 @@ std::string comparison_json(std::span<const std::pair<std::string, const Metrics
 // (locale-free, 10 significant digits), so the same run gives the same bytes.
 std::string trace_csv(const RunResult& result);
 
-// The trace.csv column names, in order.
-std::vector<std::string> trace_columns();
+// The trace.csv column names, in order, for a rulebase with these inputs (RunResult::input_names).
+std::vector<std::string> trace_columns(std::span<const std::string> input_names);
 
-// Writes DIR/metrics.json, DIR/trace.csv (if the run has a trace) and DIR/scenario.json (the
-// resolved scenario, paths relative to DIR). Throws OutputError naming a file that cannot be
-// written; a file already there is replaced only once its new content is complete.
+// Writes DIR/metrics.json, DIR/trace.csv (if the run has a trace), DIR/navigator.json (the
+// navigator, every default filled in, when given) and DIR/scenario.json (the resolved scenario,
+// paths relative to DIR; its navigator is DIR/navigator.json), so that `fuzzynav run
+// DIR/scenario.json` repeats the run. Throws OutputError naming a file that cannot be written;
+// a file already there is replaced only once its new content is complete.
 void write_run_outputs(const std::filesystem::path& directory, const Scenario& resolved,
-                       const RunResult& result);
+                       const RunResult& result, const nav::NavigatorSpec* navigator = nullptr);
 
 }  // namespace fuzzynav::sim

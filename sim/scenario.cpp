@@ -582,6 +582,7 @@ ScenarioLoad parse_scenario(std::string_view text, const std::string& file_name,
   const std::filesystem::path base = base_directory.empty() ? std::filesystem::path(".") : base_directory;
   scenario.vehicle = resolve_path(scenario.vehicle, base);
   scenario.rulebase = resolve_path(scenario.rulebase, base);
+  scenario.navigator = resolve_path(scenario.navigator, base);
   for (GroundZone& zone : scenario.zones) {
     const Ground ground = zone.ground(scenario.ground);
     zone.mu = ground.mu;
@@ -609,6 +610,7 @@ std::string to_json_text(const Scenario& scenario, const std::filesystem::path& 
   Scenario copy = scenario;
   copy.vehicle = relative_path(copy.vehicle, paths_relative_to);
   copy.rulebase = relative_path(copy.rulebase, paths_relative_to);
+  copy.navigator = relative_path(copy.navigator, paths_relative_to);
   const Json document = write_value(copy);
   std::string out;
   pretty(document, 0, out);

@@ -263,10 +263,12 @@ struct Scenario {
   std::string name;
   std::string description;
   // Paths as resolved by the loader: relative paths in the file are relative to the scenario
-  // file's folder. Empty `vehicle` = the built-in Table A1 parameters; empty `rulebase` = none
-  // (a run then needs --rulebase).
+  // file's folder. Empty `vehicle` = the built-in Table A1 parameters; empty `rulebase` = the
+  // navigator's (else a run needs --rulebase); empty `navigator` = the paper's navigator
+  // (nav::paper_navigator, scenarios/navigators/paper.json).
   std::string vehicle;
   std::string rulebase;
+  std::string navigator;
   ControllerKind controller = ControllerKind::Dynamic;
   EngineKind engine = EngineKind::Native;
   StartPose start;
@@ -288,6 +290,7 @@ struct Scenario {
     v("description", description);
     v("vehicle", vehicle);
     v("rulebase", rulebase);
+    v("navigator", navigator);
     v("controller", controller);
     v("engine", engine);
     v("start", start, Field{{}, true});

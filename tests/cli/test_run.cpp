@@ -34,7 +34,9 @@ std::string without_clock(const std::string& json) {
   for (std::string line; std::getline(in, line);)
     if (line.find("\"wall_time_s\"") == std::string::npos &&
         line.find("\"real_time_factor\"") == std::string::npos &&
-        line.find("\"cpu_time_s\"") == std::string::npos)
+        line.find("\"cpu_time_s\"") == std::string::npos &&
+        line.find("\"planning_cpu_s\"") == std::string::npos &&
+        line.find("\"mapping_cpu_s\"") == std::string::npos)
       out += line + "\n";
   return out;
 }
@@ -135,6 +137,19 @@ TEST_CASE("run: bad flags exit 2, bad files exit 1 naming them, and nothing is w
       {{"scenarios/no_such_file.json"}, 1, "no_such_file.json"},
       {{kSBend, "--rulebase", "tests/sim/data/wrong_inputs.fll"}, 1, "six inputs"},
       {{kSBend, "--rulebase", "rulebases/missing.fll"}, 1, "missing.fll"},
+      {{kSBend, "--navigator", "scenarios/navigators/missing.json"}, 1, "missing.json"},
+      {{kSBend, "--navigator", "tests/nav/data/errors/unknown_member.json"},
+       1,
+       "unknown_member.json:5:22: error: unknown member \"resolutoin\"; did you mean \"resolution\"?"},
+      {{kSBend, "--navigator", "tests/nav/data/errors/bind_errors.json"},
+       1,
+       "did you mean \"proximityBck\"?"},
+      // The scenario's rulebase (rodic_mester.fll) under a navigator for another one: --rulebase
+      // beats the navigator's rulebase, and the two do not fit.
+      {{kSBend, "--navigator", "scenarios/navigators/eight_sectors.json", "--rulebase",
+        "rulebases/rodic_mester.fll"},
+       1,
+       "has no input \"front\""},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {"run"};
@@ -174,4 +189,47 @@ TEST_CASE("run: -o and --output are --out, --integrator vehicle is the scenario'
     CHECK(r.exit_code == 0);
     CHECK(std::filesystem::exists(out / "metrics.json"));
   }
+}
+
+TEST_CASE("run --navigator: a navigator file brings its rulebase, the run records both and repeats",
+          "[cli][run][navigator]") {
+  const auto dir = fresh_directory("eight");
+  // The paper's navigator stops in front of this post; eight sectors see which side is free.
+  const std::string post = "tests/sim/data/dead_end_on_target_line.json";
+  const auto paper = run_fuzzynav({"run", post, "--out", fresh_directory("eight_paper").string()});
+  REQUIRE(paper.exit_code == 0);
+  CHECK(paper.out.find("stuck") != std::string::npos);
+  const auto r = run_fuzzynav(
+      {"run", post, "--navigator", "scenarios/navigators/eight_sectors.json", "--out", dir.string()});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("navigator eight_sectors, rulebase") != std::string::npos);
+  CHECK(r.out.find("eight_sectors.fll") != std::string::npos);
+  CHECK(r.out.find("goal_reached") != std::string::npos);
+  const std::string metrics = read(dir / "metrics.json");
+  CHECK(metrics.find("\"navigator\": \"eight_sectors\"") != std::string::npos);
+  const std::string trace = read(dir / "trace.csv");
+  const std::string header = trace.substr(0, trace.find('\n'));
+  for (const char* column :
+       {",front,frontLeft,left,backLeft,back,backRight,right,frontRight,motion,", ",goal_x,goal_y,nav_state"})
+    CHECK(header.find(column) != std::string::npos);
+  const std::string scenario = read(dir / "scenario.json");
+  CHECK(scenario.find("\"navigator\": \"navigator.json\"") != std::string::npos);
+  CHECK(scenario.find("eight_sectors.fll") != std::string::npos);
+  CHECK(read(dir / "navigator.json").find("\"name\": \"eight_sectors\"") != std::string::npos);
+
+  // DIR/scenario.json names DIR/navigator.json and the rulebase: the same run again.
+  const auto again = fresh_directory("eight_again");
+  const auto repeat = run_fuzzynav({"run", (dir / "scenario.json").string(), "--out", again.string()});
+  INFO(repeat.err);
+  REQUIRE(repeat.exit_code == 0);
+  CHECK(without_clock(read(again / "metrics.json")) == without_clock(metrics));
+  CHECK(read(again / "trace.csv") == trace);
+
+  // --dump-navigator prints the navigator with every default; it reads back as a navigator.
+  const auto dump = run_fuzzynav(
+      {"run", post, "--navigator", "scenarios/navigators/eight_sectors.json", "--dump-navigator"});
+  REQUIRE(dump.exit_code == 0);
+  CHECK(dump.out.find("\"layers\"") != std::string::npos);
+  CHECK(dump.out.find("\"frontRight\"") != std::string::npos);
 }

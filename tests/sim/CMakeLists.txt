@@ -1,5 +1,5 @@
 fuzzynav_add_test(sim
-  SOURCES test_output.cpp test_scenario.cpp test_world.cpp test_sensors.cpp test_navigator_adapter.cpp
+  SOURCES test_output.cpp test_scenario.cpp test_world.cpp test_sensors.cpp
           test_random.cpp test_shipped_scenarios.cpp test_run.cpp test_shipped_runs.cpp run_fixture.cpp
           test_grid_path.cpp test_generate.cpp test_suite.cpp test_batch.cpp
   LIBS fuzzynav::sim nlohmann_json::nlohmann_json)

@@ -16,13 +16,14 @@ sim::RunSetup LoadedRun::setup() const {
   s.world = world.get();
   s.vehicle = &vehicle;
   s.navigator = navigator.get();
-  s.binding = binding;
+  s.navigation = navigation.get();
   return s;
 }
 
 void LoadedRun::rebuild_world() { world = std::make_unique<sim::World>(scenario); }
 
-LoadedRun load_run(const std::filesystem::path& scenario_file, const std::string& backend) {
+LoadedRun load_run(const std::filesystem::path& scenario_file, const std::string& backend,
+                   const std::filesystem::path& navigator_file) {
   LoadedRun run;
   sim::ScenarioLoad load = sim::load_scenario(scenario_file);
   if (!load.scenario) throw std::runtime_error(dsl::format(load.diagnostics));
@@ -41,9 +42,15 @@ LoadedRun load_run(const std::filesystem::path& scenario_file, const std::string
   text << in.rdbuf();
   const fuzzy::FuzzyliteEngine engine = fuzzy::fuzzylite_from_fll(text.str(), run.scenario.rulebase);
   run.model = fuzzy::model_from_fuzzylite(*engine);
-  const sim::NavigatorBindingResult bound = sim::bind_navigator(run.model);
-  if (!bound.binding) throw std::runtime_error(bound.error);
-  run.binding = *bound.binding;
+  nav::NavigatorSpec spec = nav::paper_navigator();
+  if (!navigator_file.empty()) {
+    nav::NavigatorLoad read = nav::load_navigator(navigator_file);
+    if (!read.ok()) throw std::runtime_error(common::format(read.diagnostics));
+    spec = std::move(*read.spec);
+  }
+  nav::NavigatorBind bound = nav::bind_navigator(spec, run.model, run.scenario.rulebase);
+  if (!bound.navigator) throw std::runtime_error(common::format(bound.diagnostics));
+  run.navigation = std::make_unique<nav::Navigator>(std::move(*bound.navigator));
   run.navigator = fuzzy::make_evaluator(backend, run.model, text.str());
   run.rebuild_world();
   return run;

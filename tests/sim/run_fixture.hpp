@@ -9,6 +9,7 @@
 
 #include "fuzzy_engine/evaluator.hpp"
 #include "fuzzy_engine/model.hpp"
+#include "nav/navigator.hpp"
 #include "sim/run.hpp"
 #include "sim/scenario.hpp"
 #include "sim/world.hpp"
@@ -21,16 +22,18 @@ struct LoadedRun {
   vehicle::Params vehicle;
   fuzzy::EngineModel model;
   std::unique_ptr<sim::World> world;
-  std::unique_ptr<fuzzy::Evaluator> navigator;
-  sim::NavigatorBinding binding;
+  std::unique_ptr<fuzzy::Evaluator> navigator;  // the rulebase's evaluator
+  std::unique_ptr<nav::Navigator> navigation;   // the paper's navigator unless another is given
 
   // A setup over this object's members (rebuild the world after changing the scenario's world).
   sim::RunSetup setup() const;
   void rebuild_world();
 };
 
-// Throws std::runtime_error with the diagnostics when something does not load.
-LoadedRun load_run(const std::filesystem::path& scenario_file, const std::string& backend = "native");
+// Throws std::runtime_error with the diagnostics when something does not load. The rulebase is
+// the scenario's; the navigator `navigator_file`'s (empty: the paper's).
+LoadedRun load_run(const std::filesystem::path& scenario_file, const std::string& backend = "native",
+                   const std::filesystem::path& navigator_file = {});
 
 std::filesystem::path sim_data(const std::string& name);          // tests/sim/data/NAME
 std::filesystem::path shipped_scenario(const std::string& name);  // scenarios/NAME

@@ -29,6 +29,7 @@ fs::path scratch(const std::string& name) {
 struct Shared {
   fuzzynav::fuzzy::EngineModel model;
   std::unique_ptr<fuzzynav::fuzzy::Evaluator> navigator;
+  fuzzynav::nav::Navigator navigation;
   fuzzynav::vehicle::Params vehicle = fuzzynav::vehicle::table_a1();
   BatchContext context;
 
@@ -38,11 +39,13 @@ struct Shared {
     REQUIRE(loaded.model);
     model = std::move(*loaded.model);
     navigator = fuzzynav::fuzzy::make_evaluator("native", model);
-    const NavigatorBindingResult bound = bind_navigator(model);
-    REQUIRE(bound.binding);
+    fuzzynav::nav::NavigatorBind bound =
+        fuzzynav::nav::bind_navigator(fuzzynav::nav::paper_navigator(), model, "rodic_mester.fll");
+    REQUIRE(bound.navigator);
+    navigation = std::move(*bound.navigator);
     context.vehicle = &vehicle;
     context.navigator = navigator.get();
-    context.binding = *bound.binding;
+    context.navigation = &navigation;
     context.fingerprint_inputs = "test";
   }
 };

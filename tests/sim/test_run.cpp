@@ -69,8 +69,6 @@ bool all_finite(const TraceRow& r) {
                            r.clearance};
   for (double v : values)
     if (!std::isfinite(v)) return false;
-  for (double v : r.fis_inputs)
-    if (!std::isfinite(v)) return false;
   return true;
 }
 
@@ -269,26 +267,20 @@ TEST_CASE("a run refuses a setup it cannot run", "[run][setup]") {
   CHECK_THROWS_AS(Simulation(loaded.setup()), std::invalid_argument);
 }
 
-TEST_CASE("bind_navigator finds the six inputs and two outputs by name", "[run][setup]") {
-  const auto loaded = load_run(shipped_scenario("paper_labyrinth.json"));
-  const NavigatorBinding& b = loaded.binding;
-  for (std::size_t i = 0; i < kNavigatorInputNames.size(); ++i)
-    CHECK(loaded.model.inputs[b.input_index[i]].name == kNavigatorInputNames[i]);
-  CHECK(loaded.model.outputs[b.speed_output].name == "speed");
-  CHECK(loaded.model.outputs[b.yaw_rate_output].name == "yawrate");
-  CHECK(b.ranges.course_max == Approx(1.57));
-  CHECK(b.ranges.proximity_max == Approx(3.0));
-
-  fuzzy::EngineModel five = loaded.model;
-  five.inputs.erase(five.inputs.begin() + 4);  // proximityLft
-  const NavigatorBindingResult wrong = bind_navigator(five);
-  CHECK_FALSE(wrong.binding);
-  CHECK(wrong.error.find("six inputs") != std::string::npos);
-  fuzzy::EngineModel renamed = loaded.model;
-  renamed.outputs[0].name = "velocity";
-  const NavigatorBindingResult no_speed = bind_navigator(renamed);
-  CHECK_FALSE(no_speed.binding);
-  CHECK(no_speed.error.find("'speed'") != std::string::npos);
+TEST_CASE("a run's trace holds the rulebase's inputs by name, finite, in every row", "[run][trace]") {
+  auto loaded = load_run(shipped_scenario("friction_patch.json"));
+  const RunResult result = run(loaded.setup());
+  REQUIRE(result.input_names.size() == loaded.model.inputs.size());
+  for (std::size_t i = 0; i < result.input_names.size(); ++i)
+    CHECK(result.input_names[i] == loaded.model.inputs[i].name);
+  REQUIRE(result.trace_inputs.size() == result.trace.size() * result.input_names.size());
+  for (double v : result.trace_inputs) CHECK(std::isfinite(v));
+  // Without a planner the goal is the target, and the navigator always tracks it.
+  for (const TraceRow& row : result.trace) {
+    CHECK(row.goal_x == loaded.scenario.target.x);
+    CHECK(row.goal_y == loaded.scenario.target.y);
+    CHECK(row.nav_state == nav::NavMode::Track);
+  }
 }
 
 TEST_CASE("the world's footprint and slopes follow the vehicle model's conventions", "[run][conventions]") {

@@ -15,8 +15,9 @@ std::vector<fs::path> shipped_scenarios() {
   std::vector<fs::path> files;
   const fs::path root = fs::path(FUZZYNAV_SOURCE_DIR) / "scenarios";
   for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
-    // vehicles/ holds vehicle files and suites/ benchmark suites: not scenarios.
-    if (it->is_directory() && (it->path().filename() == "vehicles" || it->path().filename() == "suites")) {
+    // vehicles/ holds vehicle files, suites/ benchmark suites, navigators/ navigators: not scenarios.
+    if (it->is_directory() && (it->path().filename() == "vehicles" || it->path().filename() == "suites" ||
+                               it->path().filename() == "navigators")) {
       it.disable_recursion_pending();
       continue;
     }

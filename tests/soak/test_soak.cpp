@@ -61,7 +61,7 @@ struct Base {
 struct Navigator {
   fuzzy::EngineModel model;
   std::unique_ptr<fuzzy::Evaluator> evaluator;
-  sim::NavigatorBinding binding;
+  std::unique_ptr<nav::Navigator> navigation;
 };
 
 // One randomised world made from `base`.
@@ -135,9 +135,9 @@ TEST_CASE("randomised worlds never diverge, never sink into walls, keep speeds b
       Navigator n;
       n.model = *rulebase.model;
       n.evaluator = fuzzy::make_evaluator("native", n.model);
-      const sim::NavigatorBindingResult bound = sim::bind_navigator(n.model);
-      REQUIRE(bound.binding);
-      n.binding = *bound.binding;
+      nav::NavigatorBind bound = nav::bind_navigator(nav::paper_navigator(), n.model, rulebase_path);
+      REQUIRE(bound.navigator);
+      n.navigation = std::make_unique<nav::Navigator>(std::move(*bound.navigator));
       navigators.emplace(rulebase_path, std::move(n));
     }
     return navigators.at(rulebase_path);
@@ -228,7 +228,7 @@ TEST_CASE("randomised worlds never diverge, never sink into walls, keep speeds b
     setup.world = &world;
     setup.vehicle = &base->vehicle;
     setup.navigator = navigator.evaluator.get();
-    setup.binding = navigator.binding;
+    setup.navigation = navigator.navigation.get();
     const sim::RunResult result = sim::run(setup);
     const sim::Metrics& m = result.metrics;
     INFO("world " << w << ": " << base->name << ", " << description << " -> " << sim::name_of(m.end_reason)

@@ -1,0 +1,3 @@
+fuzzynav_add_test(nav
+  SOURCES test_navigator_file.cpp test_features.cpp test_paper_identity.cpp
+  LIBS fuzzynav::nav fuzzynav::sim fuzzynav::dsl nlohmann_json::nlohmann_json)
