@@ -30,6 +30,7 @@
 #include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "apps/rulebase_loader.hpp"
+#include "common/csv.hpp"
 #include "dsl/diagnostic.hpp"
 #include "fuzzy_engine/engine.hpp"
 #include "fuzzy_engine/evaluator.hpp"
@@ -107,6 +108,7 @@ void check_assignment_syntax(const std::vector<std::string>& assignments) {
     if (eq == std::string::npos) throw UsageError{"expected name=value, got '" + assignment + "'"};
     const std::string name = trim(std::string_view(assignment).substr(0, eq));
     const std::string text = trim(std::string_view(assignment).substr(eq + 1));
+    if (name.empty()) throw UsageError{"expected name=value, got '" + assignment + "' (no input name)"};
     if (!parse_number(text)) throw UsageError{"input '" + name + "': '" + text + "' is not a number"};
     if (std::find(names.begin(), names.end(), name) != names.end())
       throw UsageError{"input '" + name + "' is given twice"};
@@ -274,38 +276,9 @@ void print_json(const fuzzy::EngineModel& model, const std::vector<double>& outp
 
 // ---- CSV ---------------------------------------------------------------------------------------
 
-struct CsvCell {
-  std::string text;
-  int column = 1;  // 1-based byte column of the cell's first character
-};
-
-std::vector<CsvCell> split_csv_line(const std::string& line) {
-  std::vector<CsvCell> cells;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    const std::string_view raw =
-        std::string_view(line).substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    std::size_t lead = 0;
-    while (lead < raw.size() && (raw[lead] == ' ' || raw[lead] == '\t')) ++lead;
-    std::string text = trim(raw);
-    if (text.size() >= 2 && text.front() == '"' && text.back() == '"') text = text.substr(1, text.size() - 2);
-    cells.push_back({text, static_cast<int>(start + lead + 1)});
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return cells;
-}
-
-[[noreturn]] void csv_error(const std::string& file, int line, int column, const std::string& source_line,
+[[noreturn]] void csv_error(const common::CsvFile& csv, const common::CsvRow& row, int column,
                             std::string message) {
-  dsl::Diagnostic d;
-  d.file = file;
-  d.line = line;
-  d.column = column;
-  d.message = std::move(message);
-  d.source_line = source_line;
-  std::string text = dsl::format(d);
+  std::string text = dsl::format(common::csv_diagnostic(csv, row, column, std::move(message)));
   if (!text.empty() && text.back() == '\n') text.pop_back();
   throw InputError{text};
 }
@@ -313,28 +286,17 @@ std::vector<CsvCell> split_csv_line(const std::string& line) {
 int run_csv(const LoadedRulebase& rulebase, const EvalOptions& options) {
   const fuzzy::EngineModel& model = *rulebase.model;
   const std::vector<std::optional<double>> fixed_values = parse_assignments(model, options.assignments);
-  // A directory opens (and reads as no rows) on Linux; the size limit is the scenarios'
-  // (docs/reliability.md): all rows are held in memory.
-  constexpr std::uintmax_t kMaxCsvBytes = 64u << 20;
-  std::error_code fs_error;
-  if (std::filesystem::is_directory(options.csv, fs_error))
-    throw InputError{options.csv + ": error: cannot read the file: it is a directory"};
-  const auto size = std::filesystem::file_size(options.csv, fs_error);
-  if (!fs_error && size > kMaxCsvBytes)
-    throw InputError{options.csv + ": error: the file is " + std::to_string(size) +
-                     " bytes, more than the limit of " + std::to_string(kMaxCsvBytes)};
-  std::ifstream in(options.csv, std::ios::binary);
-  if (!in) throw InputError{options.csv + ": error: cannot open the file"};
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(line);
+  // Read through the bounded reader (common/csv.hpp): a pipe, a device or a file over the
+  // limit is refused while reading; all rows are held in memory.
+  const common::CsvFile csv = common::read_csv_file(options.csv);
+  if (!csv.ok()) {
+    std::string text = dsl::format(*csv.error);
+    if (!text.empty() && text.back() == '\n') text.pop_back();
+    throw InputError{text};
   }
-  bool blank = true;
-  for (const std::string& line : lines) blank = blank && trim(line).empty();
-  if (blank)
+  if (csv.rows.empty())
     throw InputError{
-        options.csv + ": error: " + (lines.empty() ? "empty file" : "file has only blank lines") +
+        options.csv + ": error: " + (csv.text.empty() ? "empty file" : "file has only blank lines") +
         ": expected CSV rows (an optional header row naming the inputs, then one row per evaluation)"};
   auto evaluator =
       fuzzy::make_evaluator(options.backend, model, rulebase.format == "fll" ? rulebase.text : "");
@@ -347,34 +309,30 @@ int run_csv(const LoadedRulebase& rulebase, const EvalOptions& options) {
   std::string result;
   for (std::size_t o = 0; o < model.outputs.size(); ++o) result += (o ? "," : "") + model.outputs[o].name;
   result += "\n";
-  for (std::size_t l = 0; l < lines.size(); ++l) {
-    const std::string& line = lines[l];
-    const int line_number = static_cast<int>(l + 1);
-    if (trim(line).empty()) continue;
-    const std::vector<CsvCell> cells = split_csv_line(line);
+  for (const common::CsvRow& row : csv.rows) {
+    const std::vector<common::CsvCell>& cells = row.cells;
     if (!mapped) {
       mapped = true;
       bool all_numbers = true;
-      for (const CsvCell& cell : cells) all_numbers = all_numbers && parse_number(cell.text).has_value();
+      for (const common::CsvCell& cell : cells)
+        all_numbers = all_numbers && parse_number(cell.text).has_value();
       std::vector<bool> have(model.inputs.size(), false);
       for (std::size_t i = 0; i < model.inputs.size(); ++i) have[i] = fixed_values[i].has_value();
       if (!all_numbers) {  // a header row
-        for (const CsvCell& cell : cells) {
+        for (const common::CsvCell& cell : cells) {
           const auto index = input_index(model, cell.text);
-          if (!index)
-            csv_error(options.csv, line_number, cell.column, line, unknown_input_message(model, cell.text));
+          if (!index) csv_error(csv, row, cell.column, unknown_input_message(model, cell.text));
           if (have[*index] && !fixed_values[*index])
-            csv_error(options.csv, line_number, cell.column, line,
-                      "input '" + cell.text + "' has two columns");
+            csv_error(csv, row, cell.column, "input '" + cell.text + "' has two columns");
           if (fixed_values[*index])
-            csv_error(options.csv, line_number, cell.column, line,
+            csv_error(csv, row, cell.column,
                       "input '" + cell.text + "' is both a column and given as name=value");
           have[*index] = true;
           column_input.push_back(*index);
         }
         for (bool h : have)
           if (!h)
-            csv_error(options.csv, line_number, 1, line,
+            csv_error(csv, row, 1,
                       missing_inputs_message(model, have, "add a column for each to the header row"));
         continue;
       }
@@ -384,8 +342,8 @@ int run_csv(const LoadedRulebase& rulebase, const EvalOptions& options) {
     }
     if (cells.size() != column_input.size()) {
       const int column = cells.size() > column_input.size() ? cells[column_input.size()].column
-                                                            : static_cast<int>(line.size() + 1);
-      csv_error(options.csv, line_number, column, line,
+                                                            : static_cast<int>(row.length + 1);
+      csv_error(csv, row, column,
                 "expected " + std::to_string(column_input.size()) + " values, found " +
                     std::to_string(cells.size()));
     }
@@ -395,7 +353,7 @@ int run_csv(const LoadedRulebase& rulebase, const EvalOptions& options) {
       const auto value = parse_number(cells[c].text);
       if (!value)
         csv_error(
-            options.csv, line_number, cells[c].column, line,
+            csv, row, cells[c].column,
             "'" + cells[c].text + "' is not a number (input '" + model.inputs[column_input[c]].name + "')");
       inputs[column_input[c]] = *value;
     }

@@ -692,7 +692,8 @@ int run_test_mf(const TestMfOptions& options) {
   };
   // The shared reader: refuses a missing file, a directory and more than 16 MiB (before and
   // while reading), then JSON nested deeper than common::kMaxJsonDepth before parsing.
-  common::TextFile file = common::read_text_file(options.expectations, common::kMaxTextFileBytes, "file");
+  common::TextFile file =
+      common::read_text_file(options.expectations, common::kMaxTextFileBytes, "expectations file");
   if (!file.ok()) {
     std::cerr << dsl::format(*file.error);
     return kFailure;

@@ -38,6 +38,7 @@ struct FileReport {
   std::optional<dsl::Format> format;
   std::optional<fuzzy::EngineModel> model;  // present when the file loaded without errors
   std::vector<dsl::Diagnostic> diagnostics;
+  std::string text;                                 // the file as read
   nlohmann::json extra = nlohmann::json::object();  // fields that further checks add to --json output
   std::string text_report;  // what further checks print after the file's line (text output)
 
@@ -56,7 +57,7 @@ struct FileReport {
 // report.extra); nothing beyond the readers' own checks yet.
 void run_model_checks(const ValidateOptions& options, FileReport& report) {
   if (options.coverage) {
-    CoverageCheck check = check_coverage(*report.model, report.file, options.coverage_options);
+    CoverageCheck check = check_coverage(*report.model, report.file, report.text, options.coverage_options);
     report.diagnostics.insert(report.diagnostics.end(), check.diagnostics.begin(), check.diagnostics.end());
     report.text_report += check.text;
     if (check.report)
@@ -73,6 +74,7 @@ FileReport validate_file(const ValidateOptions& options, const std::string& file
   dsl::LoadResult loaded = dsl::load_rulebase(file);
   report.model = std::move(loaded.model);
   report.diagnostics = std::move(loaded.diagnostics);
+  report.text = std::move(loaded.text);
   if (report.model) run_model_checks(options, report);
   return report;
 }

@@ -104,7 +104,7 @@ struct RulePositions {
   std::vector<std::vector<std::size_t>> offsets;  // [block][rule], npos when not found
 };
 
-RulePositions locate_rules(const EngineModel& model, const std::string& source) {
+RulePositions locate_rules(const EngineModel& model, std::string_view source) {
   RulePositions positions;
   std::size_t from = 0;
   for (const fuzzy::RuleBlock& block : model.rule_blocks) {
@@ -175,16 +175,9 @@ std::string describe_mirror(const EngineModel& model, const MirrorMap& mirror) {
   return text.empty() ? "identity" : text;
 }
 
-CoverageCheck check_coverage(const EngineModel& model, const std::string& file,
+CoverageCheck check_coverage(const EngineModel& model, const std::string& file, std::string_view source,
                              const CoverageCheckOptions& options) {
   CoverageCheck check;
-  std::string source;  // the file as loaded (already checked by the reader), to locate rules
-  {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    source = text.str();
-  }
   const auto fail = [&](std::string message) {
     dsl::Diagnostic d;
     d.file = file;

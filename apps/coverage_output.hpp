@@ -43,11 +43,12 @@ std::optional<fuzzy::MirrorMap> mirror_from_properties(const fuzzy::EngineModel&
 // "course -> -course, proximityRgt <-> proximityLft, yawrate -> -yawrate" (identities left out).
 std::string describe_mirror(const fuzzy::EngineModel& model, const fuzzy::MirrorMap& mirror);
 
-// Runs the analysis on `model`, read from `file` (whose text points warnings at rule lines). A
+// Runs the analysis on `model`, read from `file` whose text is `source` (it points warnings at
+// rule lines). A
 // malformed properties.mirror or a model the analysis cannot take gives an error diagnostic and
 // no report; a bad --mirror spec throws UsageError (exit status 2).
 CoverageCheck check_coverage(const fuzzy::EngineModel& model, const std::string& file,
-                             const CoverageCheckOptions& options);
+                             std::string_view source, const CoverageCheckOptions& options);
 
 // The report as a JSON object (the `coverage` field of `validate --json`).
 nlohmann::json coverage_json(const fuzzy::EngineModel& model, const fuzzy::CoverageReport& report,

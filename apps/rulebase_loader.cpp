@@ -34,14 +34,7 @@ LoadedRulebase load_rulebase(const std::string& path) {
   dsl::LoadResult loaded = dsl::load_rulebase(path);
   result.diagnostics = std::move(loaded.diagnostics);
   result.model = std::move(loaded.model);
-  if (result.model && result.format == "fll") {
-    // The FLL text, for a fuzzylite backend that reads the file with fuzzylite's own importer.
-    // dsl::load_rulebase has already read, size-checked and validated the same file.
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    result.text = text.str();
-  }
+  result.text = std::move(loaded.text);  // the bytes the model was read from, read once
   return result;
 }
 

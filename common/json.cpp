@@ -421,5 +421,22 @@ Diagnostic json_exception_diagnostic(std::string_view text, const std::string& f
   return diagnostic_at(text, file, offset, "invalid JSON: " + message + " (beyond the range of a double)");
 }
 
+std::optional<Diagnostic> duplicate_key_diagnostic(std::string_view text, const std::string& file) {
+  const JsonIndex index(text);
+  const auto duplicates = index.duplicate_keys();
+  if (duplicates.empty()) return std::nullopt;
+  const auto& [pointer, offset] = duplicates.front();
+  std::string message = "duplicate key";
+  const std::size_t slash = pointer.rfind('/');
+  if (slash != std::string::npos) {
+    std::string name = pointer.substr(slash + 1);  // unescape RFC 6901: ~1 -> /, ~0 -> ~
+    for (std::size_t at = 0; (at = name.find("~1", at)) != std::string::npos; ++at) name.replace(at, 2, "/");
+    for (std::size_t at = 0; (at = name.find("~0", at)) != std::string::npos; ++at) name.replace(at, 2, "~");
+    message += " \"" + name + "\"";
+  }
+  message += " (a JSON object names each key once)";
+  return diagnostic_at(text, file, offset, std::move(message), pointer);
+}
+
 }  // namespace detail
 }  // namespace fuzzynav::common

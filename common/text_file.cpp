@@ -54,7 +54,28 @@ TextFile read_text_file(const std::filesystem::path& path, std::size_t limit_byt
       return fail("cannot read the " + name + ": " + std::strerror(saved));
     }
     if (got == 0) break;
-    result.text.append(chunk, static_cast<std::size_t>(got));
+    const std::size_t count = static_cast<std::size_t>(got);
+    // Text never holds a NUL byte: /dev/zero, /dev/urandom, a binary file or a disk image is
+    // refused at its first NUL instead of being read up to the limit.
+    if (const void* nul = std::memchr(chunk, '\0', count)) {
+      ::close(fd);
+      const std::size_t offset =
+          result.text.size() + static_cast<std::size_t>(static_cast<const char*>(nul) - chunk);
+      result.text.append(chunk, static_cast<const char*>(nul) - chunk);
+      const SourcePosition at = position_of(result.text, offset);
+      std::string message =
+          "binary file (NUL byte at offset " + std::to_string(offset) + "): a " + name + " is text";
+      result.text.clear();
+      result.error = file_error(file, std::move(message));
+      result.error->line = at.line;
+      result.error->column = at.column;
+      return result;
+    }
+    // Grow at most to limit + 1 bytes: std::string's own doubling could hold twice the limit.
+    if (result.text.size() + count > result.text.capacity())
+      result.text.reserve(
+          std::min(limit_bytes + 1, std::max(2 * result.text.capacity(), result.text.size() + count)));
+    result.text.append(chunk, count);
     if (result.text.size() > limit_bytes) {
       ::close(fd);
       return fail("the " + name + " is more than " + std::to_string(limit_bytes) + " bytes, the limit");

@@ -21,7 +21,8 @@ struct TextFile {
 // ("scenario", "vehicle file", ...): a missing file ("cannot open the WHAT"), a directory, an
 // unreadable file, and a file of more than `limit_bytes` bytes, checked on its size before
 // reading and again while reading (a pipe, /proc file or growing file has no trustworthy size;
-// at most limit_bytes + 1 bytes are ever held).
+// at most limit_bytes + 1 bytes are ever held), and a file holding a NUL byte (binary data, a
+// device such as /dev/zero): refused at the first one, with its line and column.
 TextFile read_text_file(const std::filesystem::path& path, std::size_t limit_bytes, std::string_view what);
 
 }  // namespace fuzzynav::common

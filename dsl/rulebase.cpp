@@ -8,6 +8,7 @@
 #include <iterator>
 #include <system_error>
 
+#include "common/text_file.hpp"
 #include "dsl/detail/compile.hpp"
 #include "dsl/detail/fll_reader.hpp"
 #include "dsl/detail/json_reader.hpp"
@@ -91,7 +92,7 @@ LoadResult failure(std::string file, std::string message) {
   Diagnostic d;
   d.file = std::move(file);
   d.message = std::move(message);
-  return {std::nullopt, {std::move(d)}};
+  return {std::nullopt, {std::move(d)}, {}};
 }
 }  // namespace
 
@@ -104,24 +105,11 @@ LoadResult load_rulebase(const std::filesystem::path& path) {
 }
 
 LoadResult load_rulebase(const std::filesystem::path& path, Format format) {
-  const std::string file = path.string();
-  std::error_code error;
-  const auto status = std::filesystem::status(path, error);
-  if (error || !std::filesystem::exists(status)) return failure(file, "no such file");
-  if (std::filesystem::is_directory(status)) return failure(file, "is a directory, not a rulebase file");
-  const auto size = std::filesystem::file_size(path, error);
-  if (!error && size > kMaxFileBytes)
-    return failure(file, "file is " + std::to_string(size) + " bytes, more than the limit of " +
-                             std::to_string(kMaxFileBytes) + " for a rulebase");
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) return failure(file, std::string("cannot read: ") + std::strerror(errno));
-  std::string text;
-  // Read at most one byte past the limit (a FIFO or a growing file has no trustworthy size).
-  text.resize(kMaxFileBytes + 1);
-  stream.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (stream.bad()) return failure(file, std::string("cannot read: ") + std::strerror(errno));
-  text.resize(static_cast<std::size_t>(stream.gcount()));
-  return parse_rulebase(text, format, file);
+  common::TextFile read = common::read_text_file(path, kMaxFileBytes, "rulebase");
+  if (!read.ok()) return {std::nullopt, {std::move(*read.error)}, {}};
+  LoadResult result = parse_rulebase(read.text, format, path.string());
+  result.text = std::move(read.text);
+  return result;
 }
 
 LoadResult parse_rulebase(std::string_view text, Format format, std::string_view file_name) {

@@ -47,6 +47,7 @@ inline constexpr std::size_t kMaxSampledValues = 10'000'000;  // sum over output
 struct LoadResult {
   std::optional<fuzzy::EngineModel> model;  // present iff there is no error
   std::vector<Diagnostic> diagnostics;      // errors, warnings and notes, in file order
+  std::string text;  // load_rulebase: the file's bytes as read (once), for whatever else needs them
 };
 
 // Reads `path`, with the format taken from its extension. A missing, unreadable, binary,

@@ -8,6 +8,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_set>
+#include <vector>
 
 #include "common/diagnostic.hpp"
 #include "common/json.hpp"
@@ -43,18 +45,53 @@ struct JsonParse {
   bool ok() const { return document.has_value(); }
 };
 
+// The error for the first member name that an object of `text` repeats, at the repeated name
+// ("duplicate key \"y\" (a JSON object names each key once)", with its JSON path), or nullopt.
+// For text that parsed.
+std::optional<Diagnostic> duplicate_key_diagnostic(std::string_view text, const std::string& file);
+
+enum class DuplicateKeys { Refuse, Keep };
+
 // Parses `text` (named `file` in the diagnostic) as one JSON document, refusing nesting deeper
-// than `max_depth` before nlohmann-json sees it.
+// than `max_depth` before nlohmann-json sees it, and (unless `duplicates` is Keep, for a reader
+// that reports every duplicate itself) an object that names a key twice: nlohmann-json would
+// keep the last one silently, and a setting or a test condition written first would be lost.
 template <class Json = nlohmann::ordered_json>
-JsonParse<Json> parse_json(std::string_view text, const std::string& file, int max_depth = kMaxJsonDepth) {
+JsonParse<Json> parse_json(std::string_view text, const std::string& file, int max_depth = kMaxJsonDepth,
+                           DuplicateKeys duplicates = DuplicateKeys::Refuse) {
   JsonParse<Json> result;
   if (auto deep = check_json_nesting(text, file, max_depth)) {
     result.error = std::move(deep);
     return result;
   }
   try {
-    result.document = Json::parse(text.begin(), text.end());
+    if (duplicates == DuplicateKeys::Keep) {
+      result.document = Json::parse(text.begin(), text.end());
+    } else {
+      // The member names of every open object (depth is at most max_depth: the guard above).
+      std::vector<std::unordered_set<std::string>> open_objects;
+      bool repeated = false;
+      auto callback = [&](int, nlohmann::json::parse_event_t event, Json& parsed) {
+        using Event = nlohmann::json::parse_event_t;
+        if (event == Event::object_start) {
+          open_objects.emplace_back();
+        } else if (event == Event::object_end) {
+          if (!open_objects.empty()) open_objects.pop_back();
+        } else if (event == Event::key && !open_objects.empty() && parsed.is_string()) {
+          const auto& name = parsed.template get_ref<const typename Json::string_t&>();
+          repeated = !open_objects.back().insert(name).second || repeated;
+        }
+        return true;
+      };
+      result.document = Json::parse(text.begin(), text.end(), callback);
+      if (repeated) {
+        result.document.reset();
+        result.error = duplicate_key_diagnostic(text, file);
+        if (!result.error) result.error = diagnostic_at(text, file, 0, "duplicate key in a JSON object");
+      }
+    }
   } catch (const nlohmann::json::exception& e) {
+    result.document.reset();
     result.error = json_exception_diagnostic(text, file, e);
   }
   return result;

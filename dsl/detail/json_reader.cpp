@@ -429,7 +429,9 @@ class JsonReader {
 }  // namespace
 
 std::optional<EngineSpec> read_json(const SourceText& source, DiagnosticList& diagnostics) {
-  auto parsed = common::detail::parse_json<Json>(source.text(), source.file());
+  // Duplicate keys are reported below, every one of them (the front end would stop at the first).
+  auto parsed = common::detail::parse_json<Json>(source.text(), source.file(), common::kMaxJsonDepth,
+                                                 common::detail::DuplicateKeys::Keep);
   if (!parsed.ok()) {
     diagnostics.add(std::move(*parsed.error));
     return std::nullopt;

@@ -136,7 +136,7 @@ TEST_CASE("test-mf: bad files and arguments", "[cli][test-mf]") {
   CHECK(syntax.err.rfind(kData + "syntax.expect.json:4:3: error: invalid JSON: ", 0) == 0);
   const auto missing = run_fuzzynav({"test-mf", kData + "ramp.fll", "no/such/file.json"});
   CHECK(missing.exit_code == 1);
-  CHECK(missing.err == "no/such/file.json: error: cannot open the file\n");
+  CHECK(missing.err == "no/such/file.json: error: cannot open the expectations file\n");
   const auto bad_rulebase =
       run_fuzzynav({"test-mf", "no/such/rulebase.fll", kData + "conditions.expect.json"});
   CHECK(bad_rulebase.exit_code == 1);
@@ -144,6 +144,8 @@ TEST_CASE("test-mf: bad files and arguments", "[cli][test-mf]") {
   const auto binary = run_fuzzynav({"test-mf", kData + "ramp.fll", "tests/dsl/data/errors/binary.fll"});
   CHECK(binary.exit_code == 1);
   CHECK(binary.signal == 0);
-  CHECK(binary.err == "tests/dsl/data/errors/binary.fll: error: a binary file, not JSON\n");
+  // Refused by the bounded reader at the first NUL byte, with its position.
+  CHECK(binary.err.rfind("tests/dsl/data/errors/binary.fll:3:1: error: binary file (NUL byte at offset 8)",
+                         0) == 0);
   CHECK(run_fuzzynav({"test-mf", kData + "ramp.fll"}).exit_code == 2);
 }

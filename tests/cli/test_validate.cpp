@@ -80,7 +80,10 @@ TEST_CASE("validate: missing, binary and unknown-format files are invalid input,
     const auto r = run_fuzzynav({"validate", file});
     CHECK(r.exit_code == 1);
     CHECK(r.signal == 0);
-    CHECK(r.err.rfind(file + ": error: ", 0) == 0);
+    // "FILE: error: " or, where the defect has a position (the binary file's NUL byte),
+    // "FILE:LINE:COL: error: ".
+    CHECK(r.err.rfind(file + ":", 0) == 0);
+    CHECK(r.err.find(": error: ") != std::string::npos);
   }
 }
 

@@ -1,3 +1,3 @@
 fuzzynav_add_test(common
-  SOURCES test_text_file.cpp test_json.cpp
+  SOURCES test_text_file.cpp test_json.cpp test_csv.cpp
   LIBS fuzzynav::common nlohmann_json::nlohmann_json)

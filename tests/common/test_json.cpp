@@ -153,3 +153,34 @@ TEST_CASE("json: syntax errors and numbers beyond a double are positioned diagno
   CHECK(empty.error->line == 1);
   CHECK(empty.error->message.find("invalid JSON") == 0);
 }
+
+TEST_CASE("json: a key named twice in one object is an error at the second, in every reader",
+          "[common][json]") {
+  // nlohmann-json keeps the last of repeated names: a test condition or a setting written first
+  // would be dropped without a word.
+  const std::string text = "{\"expect\": {\"y\": \"<= 0\",\n  \"y\": \">= 0\"}, \"y\": 1}";
+  const auto twice = parse_json<nlohmann::ordered_json>(text, "d.json");
+  REQUIRE_FALSE(twice.ok());
+  CHECK(twice.error->line == 2);
+  CHECK(twice.error->column == 3);
+  CHECK(twice.error->json_path == "/expect/y");
+  CHECK(twice.error->message == "duplicate key \"y\" (a JSON object names each key once)");
+  // The same name in different objects, or at different levels, is fine; so is a name that
+  // differs only after decoding its escapes ("\u0061" is "a": a duplicate).
+  CHECK(parse_json<nlohmann::json>("{\"a\": {\"a\": 1}, \"b\": [{\"a\": 1}, {\"a\": 2}]}", "ok.json").ok());
+  const auto escaped = parse_json<nlohmann::json>("{\"a\": 1, \"\\u0061\": 2}", "e.json");
+  REQUIRE_FALSE(escaped.ok());
+  CHECK(escaped.error->column == 10);
+  CHECK(escaped.error->json_path == "/a");
+  // A reader that reports every duplicate itself (JSON rulebases) may keep them.
+  CHECK(parse_json<nlohmann::json>(text, "d.json", fuzzynav::common::kMaxJsonDepth,
+                                   fuzzynav::common::detail::DuplicateKeys::Keep)
+            .ok());
+  // Many members: the check is a hash set per open object, not a quadratic scan.
+  std::string wide = "{";
+  for (int i = 0; i < 200000; ++i) wide += (i ? ",\"k" : "\"k") + std::to_string(i) + "\":0";
+  CHECK(parse_json<nlohmann::json>(wide + "}", "w.json").ok());
+  const auto late = parse_json<nlohmann::json>(wide + ",\"k7\":1}", "w.json");
+  REQUIRE_FALSE(late.ok());
+  CHECK(late.error->json_path == "/k7");
+}

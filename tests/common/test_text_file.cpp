@@ -105,3 +105,20 @@ TEST_CASE("read_text_file: an unreadable file names the reason", "[common][file]
   REQUIRE_FALSE(locked.ok());
   CHECK(locked.error->message == "cannot open the file: Permission denied");
 }
+
+TEST_CASE("read_text_file: a NUL byte ends the read at once, with its position", "[common][file]") {
+  const fs::path file = scratch("nul.txt");
+  write(file, std::string("line one\nab\0cd", 15));
+  const TextFile read = read_text_file(file, 1000, "CSV file");
+  REQUIRE_FALSE(read.ok());
+  CHECK(read.text.empty());
+  CHECK(read.error->line == 2);
+  CHECK(read.error->column == 3);
+  CHECK(read.error->message == "binary file (NUL byte at offset 11): a CSV file is text");
+  // A device of zeros is refused at its first byte, however large its limit: nothing is read
+  // up to the limit.
+  const TextFile zero = read_text_file("/dev/zero", std::size_t{1} << 40, "runs file");
+  REQUIRE_FALSE(zero.ok());
+  CHECK(zero.error->line == 1);
+  CHECK(zero.error->column == 1);
+}

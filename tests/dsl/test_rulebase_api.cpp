@@ -37,7 +37,7 @@ TEST_CASE("api: the format comes from the file extension, in any case", "[api]")
 }
 
 TEST_CASE("api: a missing file, a directory and an unknown extension are diagnostics", "[api]") {
-  CHECK(only_error(dsl::load_rulebase("/nonexistent/dir/x.fll")) == "no such file");
+  CHECK(only_error(dsl::load_rulebase("/nonexistent/dir/x.fll")) == "cannot open the rulebase");
   CHECK(only_error(dsl::load_rulebase(fs::temp_directory_path() / ".", dsl::Format::Fll)).find("directory") !=
         std::string::npos);
   const auto unknown = dsl::load_rulebase("notes.txt");
