@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <vector>
 #include <exception>
@@ -76,9 +78,26 @@ std::string usage_message(const CLI::ParseError& error, const CLI::App& command,
   return what;
 }
 
+// Every result goes to stdout; a write that failed there (a full disk, /dev/full, a closed pipe
+// that does not raise SIGPIPE) must not end with exit status 0. stdout is flushed and checked
+// once, here, whatever the command: exit 1 with an error naming the command.
+int checked_exit(int status, const std::string& command) {
+  std::cout.flush();
+  bool failed = !std::cout.good();
+  errno = 0;
+  if (std::fflush(stdout) != 0) failed = true;
+  const int saved = errno;
+  if (std::ferror(stdout)) failed = true;
+  if (!failed) return status;
+  std::cerr << command << ": error: cannot write to standard output"
+            << (saved != 0 ? std::string(": ") + std::strerror(saved) : std::string()) << "\n";
+  return status == fuzzynav::app::kUsage ? status : fuzzynav::app::kFailure;
+}
+
 }  // namespace
 
-int main(int argc, char** argv) {
+// The program; `command` is set to the name of the command the arguments name.
+static int run_main(int argc, char** argv, std::string& command) {
   using namespace fuzzynav::app;
   CLI::App app{"fuzzynav: data-driven fuzzy-logic robot navigation (Rodic & Mester, 2013)", "fuzzynav"};
   app.set_version_flag("--version", std::string("fuzzynav ") + kVersion);
@@ -89,10 +108,11 @@ int main(int argc, char** argv) {
       "Run `fuzzynav COMMAND --help` for the options of a command.");
 
   std::map<const CLI::App*, Runner> runners;
-  for (const Command& command : registered_commands()) {
-    CLI::App* sub = app.add_subcommand(command.name, command.summary);
-    runners[sub] = command.setup(*sub);
+  for (const Command& registered : registered_commands()) {
+    CLI::App* sub = app.add_subcommand(registered.name, registered.summary);
+    runners[sub] = registered.setup(*sub);
   }
+  command = command_path(app, argc, argv);
 
   // Name an unknown subcommand or top-level option ourselves: CLI11 would only say "a subcommand
   // is required".
@@ -128,7 +148,6 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // Name the (sub)command whose arguments are wrong, and where its options are listed.
-    const std::string command = command_path(app, argc, argv);
     std::cerr << command << ": error: " << usage_message(e, *command_app(app, argc, argv), argc, argv) << "\n"
               << "see " << command << " --help\n";
     return kUsage;
@@ -138,7 +157,6 @@ int main(int argc, char** argv) {
     try {
       return runners.at(sub)();
     } catch (const UsageError& e) {
-      const std::string command = command_path(app, argc, argv);
       std::cerr << command << ": error: " << e.message << "\n"
                 << "see " << command << " --help\n";
       return kUsage;
@@ -148,4 +166,10 @@ int main(int argc, char** argv) {
     }
   }
   return kUsage;
+}
+
+int main(int argc, char** argv) {
+  std::string command = "fuzzynav";
+  const int status = run_main(argc, argv, command);
+  return checked_exit(status, command);
 }

@@ -41,8 +41,10 @@ std::filesystem::path fresh_directory(const std::string& prefix, const std::stri
   return dir;
 }
 
-RunResult run_fuzzynav(const std::vector<std::string>& args, const std::string& input,
-                       const std::string& cwd) {
+namespace {
+
+RunResult run_program(const std::vector<std::string>& args, const std::string& input, const std::string& cwd,
+                      const std::string& stdout_file) {
   int in_pipe[2], out_pipe[2], err_pipe[2];
   if (pipe(in_pipe) || pipe(out_pipe) || pipe(err_pipe)) throw std::runtime_error("pipe failed");
   const std::string program = fuzzynav_path();
@@ -57,7 +59,14 @@ RunResult run_fuzzynav(const std::vector<std::string>& args, const std::string& 
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {
     dup2(in_pipe[0], 0);
-    dup2(out_pipe[1], 1);
+    if (stdout_file.empty()) {
+      dup2(out_pipe[1], 1);
+    } else {
+      const int fd = open(stdout_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd < 0) _exit(126);
+      dup2(fd, 1);
+      close(fd);
+    }
     dup2(err_pipe[1], 2);
     for (int fd : {in_pipe[0], in_pipe[1], out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) close(fd);
     if (chdir(directory.c_str()) != 0) _exit(127);
@@ -115,6 +124,17 @@ RunResult run_fuzzynav(const std::vector<std::string>& args, const std::string& 
   if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
   return result;
+}
+
+}  // namespace
+
+RunResult run_fuzzynav(const std::vector<std::string>& args, const std::string& input,
+                       const std::string& cwd) {
+  return run_program(args, input, cwd, {});
+}
+
+RunResult run_fuzzynav_stdout_to(const std::vector<std::string>& args, const std::string& stdout_file) {
+  return run_program(args, {}, {}, stdout_file);
 }
 
 }  // namespace fuzzynav::test

@@ -19,6 +19,9 @@ struct RunResult {
 RunResult run_fuzzynav(const std::vector<std::string>& args, const std::string& input = {},
                        const std::string& cwd = {});
 
+// The same with stdout written to `stdout_file` (e.g. /dev/full) instead of captured.
+RunResult run_fuzzynav_stdout_to(const std::vector<std::string>& args, const std::string& stdout_file);
+
 std::string fuzzynav_path();
 std::string source_dir();
 

@@ -1,0 +1,155 @@
+// The reliability battery, second round (issue 19): the defects a hostile test found, one
+// TEST_CASE per class of defect, each checking the mechanism in every command it applies to
+// (docs/reliability.md lists the classes). The first round is test_bad_input.cpp.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "run.hpp"
+
+namespace fs = std::filesystem;
+using fuzzynav::test::run_fuzzynav;
+using fuzzynav::test::run_fuzzynav_stdout_to;
+
+namespace {
+
+const std::string kRulebase = "rulebases/rodic_mester.fll";
+const std::vector<std::string> kInputs = {"course=0",       "proximityFwd=3", "proximityBck=3",
+                                          "proximityRgt=3", "proximityLft=3", "motion=0.5"};
+
+fs::path fresh_directory(const std::string& name) {
+  return fuzzynav::test::fresh_directory("reliability", name);
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  REQUIRE(out.good());
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+}  // namespace
+
+TEST_CASE("reliability: devices and pipes are read only up to the limit, and never a NUL byte",
+          "[cli][reliability]") {
+  // /dev/zero and /dev/urandom have no size; they were read until memory ran out. Now the first
+  // NUL byte ends the read (urandom has one within a few hundred bytes, almost surely: the
+  // chance of 64 MiB without one is nil).
+  for (const std::string device : {"/dev/zero", "/dev/urandom"}) {
+    INFO(device);
+    const auto csv = run_fuzzynav({"eval", kRulebase, "--csv", device});
+    CHECK(csv.exit_code == 1);
+    CHECK(csv.err.rfind(device + ":", 0) == 0);
+    CHECK(csv.err.find("NUL byte") != std::string::npos);
+    const auto rulebase = run_fuzzynav({"validate", device});
+    CHECK(rulebase.exit_code == 1);
+  }
+  // A pipe (stdin) with more than the CSV limit (64 MiB) is refused while reading.
+  std::string rows = "course,proximityFwd,proximityBck,proximityRgt,proximityLft,motion\n";
+  const std::string row = "0,3,3,3,3,0.5\n";
+  while (rows.size() <= (64u << 20)) rows += row;
+  const auto piped = run_fuzzynav({"eval", kRulebase, "--csv", "/dev/stdin"}, rows);
+  CHECK(piped.exit_code == 1);
+  CHECK(piped.err.find("more than 67108864 bytes, the limit") != std::string::npos);
+  CHECK(piped.out.empty());
+}
+
+TEST_CASE("reliability: a failed write to stdout is exit status 1, in every command", "[cli][reliability]") {
+  const fs::path dir = fresh_directory("stdout");
+  const std::vector<std::vector<std::string>> commands = {
+      with({"eval", kRulebase}, kInputs),
+      {"eval", kRulebase, "--csv", "rulebases/rodic_mester.inputs.csv"},
+      {"validate", "--json", kRulebase},
+      {"generate", "maze", "--seed", "1", "-o", "-"},
+      {"run", "scenarios/paper_labyrinth.json", "--dump-scenario"},
+      {"bench-engine", kRulebase, "--json", "--n", "100"},
+      {"compare", "scenarios/paper_s_bend_low_mu.json", "--json", "--out", (dir / "cmp").string()},
+      {"--help"},
+  };
+  for (const auto& command : commands) {
+    INFO(command[0]);
+    const auto r = run_fuzzynav_stdout_to(command, "/dev/full");
+    CHECK(r.exit_code == 1);
+    CHECK(r.signal == 0);
+    CHECK(r.err.find("cannot write to standard output") != std::string::npos);
+  }
+}
+
+TEST_CASE("reliability: a JSON key given twice is an error at the second, in every JSON reader",
+          "[cli][reliability]") {
+  const fs::path dir = fresh_directory("duplicates");
+  // test-mf: the first condition would have been dropped and the case passed.
+  const fs::path expect = dir / "twice.expect.json";
+  write_text(
+      expect,
+      "{\"cases\": [{\"name\": \"x\", \"inputs\": {\"course\": 0, \"proximityFwd\": 3, \"proximityBck\": 3,"
+      " \"proximityRgt\": 3, \"proximityLft\": 3, \"motion\": 1},\n"
+      "  \"expect\": {\"speed\": \"<= 0\", \"speed\": \">= 0\"}}]}\n");
+  const auto mf = run_fuzzynav({"test-mf", kRulebase, expect.string()});
+  CHECK(mf.exit_code == 1);
+  CHECK(mf.err.rfind(expect.string() + ":2:31: error: duplicate key \"speed\"", 0) == 0);
+
+  // A scenario, a vehicle file and a suite: a key repeated at the top level.
+  struct Case {
+    std::string source, key, file;
+    std::vector<std::string> command;
+  };
+  const std::vector<Case> cases = {
+      {"scenarios/paper_labyrinth.json", "\"goal_radius\"", "s.json", {"run", "", "--dump-scenario"}},
+      {"scenarios/vehicles/robulab10.json",
+       "\"note\"",
+       "v.json",
+       {"drive", "", "--wheels", "1,1", "--time", "0.1"}},
+      {"scenarios/suites/smoke.json", "\"name\"", "u.json", {"bench", "", "--out", (dir / "b").string()}},
+  };
+  for (const Case& c : cases) {
+    INFO(c.source);
+    std::string text = read_text(c.source);
+    const std::size_t at = text.find(c.key);
+    REQUIRE(at != std::string::npos);
+    const std::size_t comma = text.find(',', at);  // "key": value, -> "key": value, "key": value,
+    text.insert(comma + 1, " " + text.substr(at, comma - at + 1));
+    const fs::path file = dir / c.file;
+    write_text(file, text);
+    std::vector<std::string> command = c.command;
+    command[1] = file.string();
+    if (command[0] == "drive") command.insert(command.end(), {"--out", (dir / "d").string()});
+    const auto r = run_fuzzynav(command);
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("duplicate key " + c.key) != std::string::npos);
+    CHECK(r.err.rfind(file.string() + ":", 0) == 0);
+  }
+  CHECK_FALSE(fs::exists(dir / "b"));
+  CHECK_FALSE(fs::exists(dir / "d"));
+}
+
+TEST_CASE("reliability: CSV files with a byte order mark, and malformed name=value arguments",
+          "[cli][reliability]") {
+  const fs::path dir = fresh_directory("csv");
+  const fs::path bom = dir / "bom.csv";
+  write_text(bom,
+             "\xEF\xBB\xBF"
+             "course,proximityFwd,proximityBck,proximityRgt,proximityLft,motion\r\n0,3,3,3,3,1\r\n");
+  const auto r = run_fuzzynav({"eval", kRulebase, "--csv", bom.string()});
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.rfind("speed,yawrate\n", 0) == 0);
+  // "=0.5" has no name: the command line is wrong by itself, a usage error.
+  const auto nameless = run_fuzzynav({"eval", kRulebase, "=0.5"});
+  CHECK(nameless.exit_code == 2);
+  CHECK(nameless.err.find("no input name") != std::string::npos);
+}
