@@ -3,11 +3,15 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
+#include <string_view>
 #include <system_error>
 
 #include "apps/command.hpp"
+#include "common/output.hpp"
 #include "fuzzy_engine/evaluator.hpp"
 #include "sim/scenario.hpp"
 
@@ -63,15 +67,103 @@ CLI::Option* add_output_option(CLI::App& app, std::string& target, const std::st
   return app.add_option("-o,--out,--output", target, help);
 }
 
+namespace {
+
+// Why `text` is not a whole number within [min, max], or empty.
+std::string whole_number_error(const std::string& text, std::uint64_t min, std::uint64_t max) {
+  // Decimal digits that fit 64 bits: CLI11 would wrap "-1" to 2^64 - 1 and clamp
+  // 99999999999999999999 to 2^64 - 1 without a word.
+  std::string_view digits(text);
+  while (!digits.empty() && (digits.front() == ' ' || digits.front() == '\t')) digits.remove_prefix(1);
+  while (!digits.empty() && (digits.back() == ' ' || digits.back() == '\t')) digits.remove_suffix(1);
+  if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
+  const std::string range = min == 0 && max == UINT64_MAX
+                                ? std::string(">= 0")
+                                : "from " + std::to_string(min) + " to " + std::to_string(max);
+  if (digits.empty() || std::any_of(digits.begin(), digits.end(), [](char c) { return c < '0' || c > '9'; }))
+    return "must be a whole number " + range + ", got " + text;
+  std::uint64_t value = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  if (error == std::errc::result_out_of_range || end != digits.data() + digits.size() || value < min ||
+      value > max)
+    return "must be a whole number " + (range == ">= 0" ? "from 0 to " + std::to_string(UINT64_MAX) : range) +
+           ", got " + text;
+  return {};
+}
+
+// The items of a comma-separated list, or a CLI::ValidationError naming the option.
+std::vector<std::string> split_list(const std::string& name, const std::string& text) {
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const auto first = item.find_first_not_of(" \t");
+    const auto last = item.find_last_not_of(" \t");
+    item = first == std::string::npos ? std::string() : item.substr(first, last - first + 1);
+    if (item.empty())
+      throw CLI::ValidationError(name, "'" + text + "' has an empty item (give values separated by commas)");
+    items.push_back(std::move(item));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return items;
+}
+
+}  // namespace
+
+void write_output(const std::string& path, std::string_view content) {
+  if (path == "-") {
+    std::cout << content;
+    return;
+  }
+  common::write_file_atomic(path, content);
+}
+
+void check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    for (std::size_t j = i + 1; j < outputs.size(); ++j) {
+      const auto& [a, path_a] = outputs[i];
+      const auto& [b, path_b] = outputs[j];
+      if (path_a.empty() || path_b.empty()) continue;
+      const bool same =
+          path_a == "-" || path_b == "-" ? path_a == path_b : absolute_path(path_a) == absolute_path(path_b);
+      if (same)
+        throw UsageError{a + " and " + b + " name the same file '" + path_b +
+                         "': give each output its own path"};
+    }
+}
+
 CLI::Validator whole_number() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        const auto first = text.find_first_not_of(" \t");
-        if (first != std::string::npos && text[first] == '-')
-          return "must be a whole number >= 0, got " + text;
-        return {};
+  return CLI::Validator([](std::string& text) { return whole_number_error(text, 0, UINT64_MAX); }, "",
+                        "WHOLE NUMBER >= 0");
+}
+
+CLI::Validator whole_number(std::uint64_t min, std::uint64_t max) {
+  return CLI::Validator([min, max](std::string& text) { return whole_number_error(text, min, max); }, "",
+                        "WHOLE NUMBER " + std::to_string(min) + "-" + std::to_string(max));
+}
+
+CLI::Option* add_list_option(CLI::App& app, const std::string& name, std::vector<std::string>& target,
+                             const std::string& help) {
+  return app.add_option_function<std::string>(
+      name, [name, &target](const std::string& text) { target = split_list(name, text); }, help);
+}
+
+CLI::Option* add_number_list_option(CLI::App& app, const std::string& name, std::vector<double>& target,
+                                    const std::string& help) {
+  return app.add_option_function<std::string>(
+      name,
+      [name, &target](const std::string& text) {
+        std::vector<double> values;
+        for (const std::string& item : split_list(name, text)) {
+          const auto value = parse_number(item);
+          if (!value) throw CLI::ValidationError(name, "'" + item + "' is not a number");
+          values.push_back(*value);
+        }
+        target = std::move(values);
       },
-      "", "WHOLE NUMBER >= 0");
+      help);
 }
 
 }  // namespace fuzzynav::app

@@ -6,9 +6,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace fuzzynav::app {
 
@@ -32,10 +35,29 @@ void check_engine(const std::string& name, const std::string& flag = "--engine")
 // same option everywhere.
 CLI::Option* add_output_option(CLI::App& app, std::string& target, const std::string& help);
 
+// A comma-separated list given as ONE argument (`--controllers kinematic,dynamic`, `--mu
+// 0.75,0.45`): CLI11's own delimiter would let `--mu , --out D` swallow `--out D` as values.
+// An empty list or an empty item ("a,,b", ",") is a usage error naming the option; numbers
+// must parse whole (parse_number).
+CLI::Option* add_list_option(CLI::App& app, const std::string& name, std::vector<std::string>& target,
+                             const std::string& help);
+CLI::Option* add_number_list_option(CLI::App& app, const std::string& name, std::vector<double>& target,
+                                    const std::string& help);
+
 // For seeds and counts read into unsigned values: a whole number >= 0. CLI11 reads "-1" into an
 // unsigned value as 2^64 - 1 (strtoull wraps); this validator refuses a leading minus sign, so
 // `--seed -1` is a usage error (exit 2) in every command. Use: add_option(...)->check(whole_number()).
 CLI::Validator whole_number();
+// The same, within [min, max]: "must be a whole number from MIN to MAX, got TEXT".
+CLI::Validator whole_number(std::uint64_t min, std::uint64_t max);
+
+// A single output file of a command (plot's -o, generate's -o and --svg, convert's OUT, ...):
+// "-" is stdout, anything else is written atomically with the command's output set.
+void write_output(const std::string& path, std::string_view content);
+
+// Two outputs of one command on the same path would lose one: UsageError naming both options.
+// Empty paths are ignored; "-" (stdout) counts as a path. `outputs`: (option, path) pairs.
+void check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
 
 // ---- Small helpers every command may use -------------------------------------------------------
 

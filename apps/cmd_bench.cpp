@@ -603,7 +603,9 @@ int run_bench(const BenchOptions& o) {
   }
 
   sim::ensure_directory(out);
-  sim::write_file_atomic(out / "bench.json", manifest_json(manifest));
+  // At once, not with the command's output set: a bench killed midway is resumed from this
+  // manifest and the appended runs.jsonl.
+  sim::write_file_atomic(out / "bench.json", manifest_json(manifest), sim::Publish::Now);
   std::fprintf(stderr, "bench: %s: %zu worlds (made in %.2f s), %zu runs%s%s, %u threads\n",
                inputs->suite.name.c_str(), worlds.worlds.size(), expand_seconds, planned.size(),
                shard_count > 1 ? (" (shard " + o.shard + ")").c_str() : "",
@@ -651,12 +653,11 @@ const CommandRegistration registration{Command{
       auto o = std::make_shared<BenchOptions>();
       sub.add_option("suite", o->suite, "Suite file (scenarios/suites/*.json, docs/benchmarks.md)")
           ->required();
-      sub.add_option("--controllers", o->controllers, "Controllers, comma-separated (default: the suite's)")
-          ->delimiter(',');
-      sub.add_option(
-             "--mu", o->mu,
-             "Floor friction values in " + mu_range_text() + ", comma-separated (default: the suite's)")
-          ->delimiter(',');
+      add_list_option(sub, "--controllers", o->controllers,
+                      "Controllers, comma-separated (default: the suite's)");
+      add_number_list_option(
+          sub, "--mu", o->mu,
+          "Floor friction values in " + mu_range_text() + ", comma-separated (default: the suite's)");
       sub.add_option("--rulebase", o->rulebase, "Rulebase file (default: the suite's)");
       sub.add_option("--engine", o->engine, "Fuzzy engine: native (default) or fuzzylite");
       sub.add_option("--integrator", o->integrator, integrator_help() + " (default: each world's)");

@@ -45,6 +45,9 @@ struct BenchOptions {
 };
 
 constexpr long kBatch = 200;  // evaluations per timed batch (one engine)
+// --n: the input vectors are held in memory (8 bytes per input each) and both engines evaluate
+// all of them; a million takes seconds and is far more than the timing needs.
+constexpr long kMaxN = 1'000'000;
 
 double thread_cpu_ns() {
   timespec t{};
@@ -59,7 +62,8 @@ double median(std::vector<double> values) {
 }
 
 int run_bench(const BenchOptions& options) {
-  if (options.n < 1) throw UsageError{"--n must be at least 1"};
+  if (options.n < 1 || options.n > kMaxN)
+    throw UsageError{"--n must be from 1 to " + std::to_string(kMaxN) + ", got " + std::to_string(options.n)};
   const auto rulebase = load_rulebase_or_report(options.rulebase, std::cerr);
   if (!rulebase) return kFailure;
   const fuzzy::EngineModel& model = *rulebase->model;
@@ -178,7 +182,8 @@ const CommandRegistration registration{Command{
       sub.add_option("rulebase", options->rulebase, "Rulebase file (.fll, .json, .fis)")->required();
       sub.add_flag("--json", options->json,
                    "Print JSON: native_ns_per_eval, fuzzylite_ns_per_eval, speedup, max_abs_diff, ...");
-      sub.add_option("--n", options->n, "Number of random input vectors (default 20000)");
+      sub.add_option("--n", options->n, "Number of random input vectors, 1 to 1000000 (default 20000)")
+          ->check(whole_number(1, kMaxN));
       sub.add_option("--seed", options->seed, "Seed of the random inputs, a whole number >= 0 (default 1)")
           ->check(whole_number());
       return [options] { return run_bench(*options); };

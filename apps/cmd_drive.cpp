@@ -290,7 +290,7 @@ int run_drive(const DriveOptions& o) {
     const Run k = simulate(params, ground, o.time, dt, integrator, wheels, kinematic.get(), reference);
     const Run d = simulate(params, ground, o.time, dt, integrator, wheels, dynamic.get(), reference);
     // A controller whose run diverged is drawn up to its last finite state (the plot says so).
-    sim::write_file_atomic(o.plot, response_plot(k, d, reference, ground.mu));
+    write_output(o.plot, response_plot(k, d, reference, ground.mu));  // "-": stdout
     plot_note = "; plot: " + o.plot;
     for (const auto& [name, r] : {std::pair{"kinematic", &k}, std::pair{"dynamic", &d}})
       if (r->diverged_time_s)
@@ -318,6 +318,7 @@ int run_drive(const DriveOptions& o) {
                 ground.mu, run.controller_faults);
   std::printf("trace: %s (%zu rows)%s\n", trace.c_str(), run.rows.size(), plot_note.c_str());
   if (run.diverged_time_s) {
+    keep_outputs_on_failure();  // the trace up to the last finite state is the diagnosis
     std::fflush(stdout);
     std::cerr << "fuzzynav drive: error: the simulation diverged at t = " << number_text(*run.diverged_time_s)
               << " s (non-finite " << run.diverged_variable << "); " << trace

@@ -39,6 +39,7 @@ std::string flag_of(std::string_view name) {
 }
 
 int run_generate(const GenerateOptions& o) {
+  check_distinct_outputs({{"-o", o.out}, {"--svg", o.svg}});
   const std::optional<sim::GeneratorKind> kind = sim::generator_kind(o.kind);
   if (!kind) throw UsageError{"KIND must be one of maze, barn, room; got '" + o.kind + "'"};
   sim::GeneratorRequest request;
@@ -50,6 +51,8 @@ int run_generate(const GenerateOptions& o) {
       throw UsageError{flag_of(name) + ": " + *error};
     request.settings.emplace_back(name, *value);
   }
+  // Settings that conflict (--min-size above --max-size) are the command line's own error.
+  if (const auto conflict = sim::settings_conflict(*kind, request.settings)) throw UsageError{*conflict};
   vehicle::Params params = vehicle::table_a1();
   if (!o.vehicle.empty()) {
     const vehicle::ParamsLoad load = vehicle::load_params_file(o.vehicle);
@@ -80,16 +83,18 @@ int run_generate(const GenerateOptions& o) {
                     report::format_number(world.optimal_path_length_m, 2) + " m";
     options.footprint = request.footprint;
     const std::vector<report::MapTrace> traces{{"optimal path", "#2ca02c", world.optimal_path, 1.5, true}};
-    sim::write_file_atomic(o.svg, report::map_svg(world.scenario, traces, options));
+    write_output(o.svg, report::map_svg(world.scenario, traces, options));  // "-": stdout
   }
   if (to_stdout) {
     std::cout << text;
     return kSuccess;
   }
   sim::write_file_atomic(out, text);
-  std::printf("generated %s: %s\n", out.string().c_str(), world.scenario.description.c_str());
-  std::printf("optimal path %.3f m, time limit %.0f s, %d attempt%s\n", world.optimal_path_length_m,
-              world.scenario.timing.time_limit, world.attempts, world.attempts == 1 ? "" : "s");
+  // The summary goes to stdout unless the map went there.
+  std::FILE* summary = o.svg == "-" ? stderr : stdout;
+  std::fprintf(summary, "generated %s: %s\n", out.string().c_str(), world.scenario.description.c_str());
+  std::fprintf(summary, "optimal path %.3f m, time limit %.0f s, %d attempt%s\n", world.optimal_path_length_m,
+               world.scenario.timing.time_limit, world.attempts, world.attempts == 1 ? "" : "s");
   return kSuccess;
 }
 
@@ -120,7 +125,8 @@ const CommandRegistration registration{Command{
       sub.add_option(
           "--vehicle", o->vehicle,
           "Vehicle file: its footprint sizes the checks, and the scenario names it (default: Table A1)");
-      sub.add_option("--svg", o->svg, "Also write a map of the world with its optimal path (SVG)");
+      sub.add_option("--svg", o->svg,
+                     "Also write a map of the world with its optimal path (SVG; - for stdout)");
       for (const auto& [name, kind] : sim::generator_names())
         for (const sim::GeneratorSetting& s : sim::generator_settings(kind)) {
           const std::string key(s.name);

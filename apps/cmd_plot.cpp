@@ -87,11 +87,14 @@ std::optional<std::size_t> index_of(const auto& variables, const std::string& na
 
 void write(const std::string& path, const std::string& svg) {
   try {
-    sim::write_file_atomic(path, svg);
+    write_output(path, svg);  // "-": stdout
   } catch (const sim::OutputError& e) {
     throw PlotError{e.what()};
   }
 }
+
+// Where the line that says what was written goes: stdout, unless the SVG itself went there.
+std::ostream& summary_stream(const std::string& output) { return output == "-" ? std::cerr : std::cout; }
 
 // ---- plot mf ----------------------------------------------------------------------------------
 
@@ -162,8 +165,8 @@ int plot_mf(const fuzzy::EngineModel& model, const PlotOptions& options) {
                               ? report::render_svg(charts.front(), {640.0, 400.0})
                               : report::render_svg_grid(charts, columns, {480.0, 300.0}, title);
   write(options.output, svg);
-  std::cout << options.output << ": membership functions of " << charts.size()
-            << (charts.size() == 1 ? " variable" : " variables") << "\n";
+  summary_stream(options.output) << options.output << ": membership functions of " << charts.size()
+                                 << (charts.size() == 1 ? " variable" : " variables") << "\n";
   return kSuccess;
 }
 
@@ -239,8 +242,9 @@ int plot_surface(const fuzzy::EngineModel& model, const PlotOptions& options) {
       surface.values[j * n + i] = outputs[*out];
     }
   write(options.output, report::render_svg(surface, {720.0, 560.0}));
-  std::cout << options.output << ": " << z_var.name << " over " << x_var.name << " x " << y_var.name << " ("
-            << n << " x " << n << " points" << (held.empty() ? "" : "; " + held) << ")\n";
+  summary_stream(options.output) << options.output << ": " << z_var.name << " over " << x_var.name << " x "
+                                 << y_var.name << " (" << n << " x " << n << " points"
+                                 << (held.empty() ? "" : "; " + held) << ")\n";
   return kSuccess;
 }
 
@@ -291,7 +295,7 @@ const CommandRegistration registration{Command{
           "mf", "Every term of each variable (all variables if none is named), like Fig. 6");
       mf->add_option("RULEBASE", mf_options->rulebase, "Rulebase file (.fll, .json, .fis)")->required();
       mf->add_option("VAR", mf_options->variables, "Variables to plot (inputs or outputs; default: all)");
-      add_output_option(*mf, mf_options->output, "SVG file to write")->required();
+      add_output_option(*mf, mf_options->output, "SVG file to write (- for stdout)")->required();
       mf->add_option("--samples", mf_options->samples, "Points per term, 2 to 100000 (default 401)")
           ->check(whole_number());
       mf->add_option("--columns", mf_options->columns, "Panels per row (default 2)")->check(whole_number());
@@ -306,7 +310,7 @@ const CommandRegistration registration{Command{
       surface->add_option("OUT", surface_options->out, "Output shown as colours")->required();
       surface->add_option("--fix", surface_options->fixed,
                           "name=value: hold another input at this value (default: its range midpoint)");
-      add_output_option(*surface, surface_options->output, "SVG file to write")->required();
+      add_output_option(*surface, surface_options->output, "SVG file to write (- for stdout)")->required();
       surface->add_option("--grid", surface_options->grid, "Points per axis, 2 to 500 (default 61)")
           ->check(whole_number());
       sub.footer(

@@ -138,6 +138,7 @@ int run_command(const RunCommandOptions& o) {
   std::printf("wrote %s, %s, %s\n", (out / "metrics.json").string().c_str(),
               (out / "trace.csv").string().c_str(), (out / "scenario.json").string().c_str());
   if (o.require_goal && !m.reached_goal) {
+    keep_outputs_on_failure();  // a complete run that failed the check: its files explain why
     std::fprintf(stderr, "fuzzynav run: error: the robot did not reach the goal (%s)\n",
                  std::string(sim::name_of(m.end_reason)).c_str());
     return kFailure;

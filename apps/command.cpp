@@ -9,7 +9,11 @@ std::vector<Command>& registry() {
   static std::vector<Command> commands;
   return commands;
 }
+bool keep_outputs = false;
 }  // namespace
+
+void keep_outputs_on_failure() { keep_outputs = true; }
+bool outputs_kept_on_failure() { return keep_outputs; }
 
 CommandRegistration::CommandRegistration(Command command) { registry().push_back(std::move(command)); }
 

@@ -35,6 +35,13 @@ struct CommandRegistration {
   explicit CommandRegistration(Command command);
 };
 
+// The files a command writes are one set (common/output.hpp): main commits them when the command
+// succeeds and removes them when it fails, so a failed command leaves none of its outputs. A
+// command whose outputs are complete although it exits 1 (a failed check, such as `run
+// --require-goal`, or `drive` keeping the trace up to a divergence) calls this first.
+void keep_outputs_on_failure();
+bool outputs_kept_on_failure();
+
 // Thrown by a runner for an invalid argument value that CLI11 cannot check (exit status 2).
 struct UsageError {
   std::string message;

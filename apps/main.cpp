@@ -10,10 +10,13 @@
 #include <exception>
 #include <iostream>
 #include <map>
+#include <new>
+#include <stdexcept>
 #include <string>
 
 #include "apps/command.hpp"
 #include "apps/version.hpp"
+#include "common/output.hpp"
 #include "dsl/diagnostic.hpp"
 
 namespace {
@@ -160,8 +163,16 @@ static int run_main(int argc, char** argv, std::string& command) {
       std::cerr << command << ": error: " << e.message << "\n"
                 << "see " << command << " --help\n";
       return kUsage;
+    } catch (const std::bad_alloc&) {
+      // The standard library's own texts ("std::bad_alloc", "cannot create std::vector larger
+      // than max_size()") say nothing to a user.
+      std::cerr << command << ": error: out of memory: the inputs need more memory than this machine has\n";
+      return kFailure;
+    } catch (const std::length_error&) {
+      std::cerr << command << ": error: out of memory: the inputs ask for a larger table than can exist\n";
+      return kFailure;
     } catch (const std::exception& e) {
-      std::cerr << "fuzzynav " << sub->get_name() << ": error: " << e.what() << "\n";
+      std::cerr << command << ": error: " << e.what() << "\n";
       return kFailure;
     }
   }
@@ -170,6 +181,20 @@ static int run_main(int argc, char** argv, std::string& command) {
 
 int main(int argc, char** argv) {
   std::string command = "fuzzynav";
-  const int status = run_main(argc, argv, command);
-  return checked_exit(status, command);
+  // Every file the command writes waits in the output set until the end (common/output.hpp):
+  // committed when the command succeeded, removed when it failed (or stdout did), so a failed
+  // command leaves none of its outputs.
+  fuzzynav::common::OutputSetScope outputs;
+  const int status = checked_exit(run_main(argc, argv, command), command);
+  if (status != fuzzynav::app::kSuccess && !fuzzynav::app::outputs_kept_on_failure()) {
+    outputs.abandon();
+    return status;
+  }
+  try {
+    outputs.commit();
+  } catch (const std::exception& e) {
+    std::cerr << command << ": error: " << e.what() << "\n";
+    return fuzzynav::app::kFailure;
+  }
+  return status;
 }

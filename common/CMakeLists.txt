@@ -4,5 +4,5 @@
 # nlohmann-json is PRIVATE here and included only by detail/json.hpp (used by the readers'
 # .cpp files, which link nlohmann_json themselves).
 fuzzynav_add_module(common
-  SOURCES diagnostic.cpp text_file.cpp csv.cpp json.cpp
+  SOURCES diagnostic.cpp text_file.cpp csv.cpp json.cpp output.cpp
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -13,16 +13,22 @@
 
 namespace fuzzynav::sim::detail {
 
+std::optional<std::string> barn_settings_conflict(const SettingValues& settings) {
+  // The start and target sit margin / 2 from the outer wall and must have min_gap / 2 around them.
+  const double margin = settings["margin"];
+  if (margin < settings["min_gap"] + 2.0 * settings["resolution"])
+    return "a barn world's margin (" + format_setting(margin) +
+           " m) must exceed min_gap by two grid cells (the start and the target need min_gap / 2 around "
+           "them)";
+  return std::nullopt;
+}
+
 Candidate barn_candidate(Random& random, const SettingValues& settings) {
+  if (const auto conflict = barn_settings_conflict(settings)) throw GeneratorError(*conflict);
   const int rows = settings.integer("rows"), cols = settings.integer("cols");
   const double cell = settings["cell"], margin = settings["margin"];
   const int fill_threshold = settings.integer("fill_threshold");
   const int clear_threshold = settings.integer("clear_threshold");
-  // The start and target sit margin / 2 from the outer wall and must have min_gap / 2 around them.
-  if (margin < settings["min_gap"] + 2.0 * settings["resolution"])
-    throw GeneratorError(
-        "a barn world's margin (" + format_setting(margin) +
-        " m) must exceed min_gap by two grid cells (the start and the target need min_gap / 2 around them)");
 
   auto id = [cols](int r, int c) { return static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) + c; };
   std::vector<std::uint8_t> filled(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols));

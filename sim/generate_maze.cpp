@@ -103,15 +103,22 @@ int first_step(Maze& maze) {
 
 }  // namespace
 
+std::optional<std::string> maze_settings_conflict(const SettingValues& settings) {
+  const double w = settings["corridor_width"];
+  if (w < settings["min_gap"])
+    return "a maze's corridor_width (" + format_setting(w) + " m) must be at least min_gap (" +
+           format_setting(settings["min_gap"]) + " m)";
+  if (settings.integer("rows") * settings.integer("cols") < 2)
+    return "a maze needs at least two cells (rows x cols >= 2)";
+  return std::nullopt;
+}
+
 Candidate maze_candidate(Random& random, const SettingValues& settings) {
+  if (const auto conflict = maze_settings_conflict(settings)) throw GeneratorError(*conflict);
   Maze maze;
   maze.rows = settings.integer("rows");
   maze.cols = settings.integer("cols");
   const double w = settings["corridor_width"];
-  if (w < settings["min_gap"])
-    throw GeneratorError("a maze's corridor_width (" + format_setting(w) + " m) must be at least min_gap (" +
-                         format_setting(settings["min_gap"]) + " m)");
-  if (maze.rows * maze.cols < 2) throw GeneratorError("a maze needs at least two cells (rows x cols >= 2)");
   maze.east.assign(static_cast<std::size_t>(maze.rows * maze.cols), 1);
   maze.north.assign(static_cast<std::size_t>(maze.rows * maze.cols), 1);
   carve(maze, random);

@@ -10,16 +10,24 @@
 
 namespace fuzzynav::sim::detail {
 
+constexpr double kSideDistance = 1.0;  // m from the west / east wall to the start / target
+
+std::optional<std::string> room_settings_conflict(const SettingValues& settings) {
+  const double min_size = settings["min_size"], max_size = settings["max_size"];
+  if (min_size > max_size)
+    return "a room's min_size (" + format_setting(min_size) + " m) must not exceed max_size (" +
+           format_setting(max_size) + " m)";
+  const double width = to_mm(settings["width"]), height = to_mm(settings["height"]);
+  if (height < 2.0 * kSideDistance || width < 2.0 * kSideDistance + 1.0)
+    return "a room must be at least 3 m wide and 2 m high";
+  return std::nullopt;
+}
+
 Candidate room_candidate(Random& random, const SettingValues& settings) {
+  if (const auto conflict = room_settings_conflict(settings)) throw GeneratorError(*conflict);
   const double width = to_mm(settings["width"]), height = to_mm(settings["height"]);
   const double min_size = settings["min_size"], max_size = settings["max_size"];
   const double keep_clear = settings["keep_clear"];
-  if (min_size > max_size)
-    throw GeneratorError("a room's min_size (" + format_setting(min_size) + " m) must not exceed max_size (" +
-                         format_setting(max_size) + " m)");
-  constexpr double kSideDistance = 1.0;  // m from the west / east wall to the start / target
-  if (height < 2.0 * kSideDistance || width < 2.0 * kSideDistance + 1.0)
-    throw GeneratorError("a room must be at least 3 m wide and 2 m high");
 
   Candidate candidate;
   candidate.walls.push_back({{{0.0, 0.0}, {width, 0.0}, {width, height}, {0.0, height}}, true});

@@ -124,6 +124,22 @@ std::optional<std::string> setting_error(GeneratorKind kind, std::string_view na
          "\" (settings: " + known + ")";
 }
 
+std::optional<std::string> settings_conflict(GeneratorKind kind,
+                                             const std::vector<std::pair<std::string, double>>& settings) {
+  for (const auto& [name, value] : settings)
+    if (const auto error = setting_error(kind, name, value)) return error;
+  const detail::SettingValues values(kind, settings);
+  switch (kind) {
+    case GeneratorKind::Maze:
+      return detail::maze_settings_conflict(values);
+    case GeneratorKind::Barn:
+      return detail::barn_settings_conflict(values);
+    case GeneratorKind::Room:
+      return detail::room_settings_conflict(values);
+  }
+  return std::nullopt;
+}
+
 namespace detail {
 
 std::string format_setting(double value) {

@@ -55,6 +55,12 @@ std::span<const GeneratorSetting> generator_settings(GeneratorKind kind);
 // or nullopt when it can.
 std::optional<std::string> setting_error(GeneratorKind kind, std::string_view name, double value);
 
+// Why settings that are each valid (setting_error) cannot give a world together: a room's
+// min_size above its max_size, a maze corridor narrower than min_gap, ...; or nullopt. Checked
+// by generate_world too; the command line and the suite reader check it before generating.
+std::optional<std::string> settings_conflict(GeneratorKind kind,
+                                             const std::vector<std::pair<std::string, double>>& settings);
+
 struct GeneratorRequest {
   GeneratorKind kind = GeneratorKind::Maze;
   std::uint64_t seed = 1;

@@ -216,6 +216,8 @@ void read_group(const Json& node, const std::string& path, const std::filesystem
         }
         group.settings.emplace_back(key, number);
       }
+      if (const auto conflict = settings_conflict(*group.generator, group.settings))
+        r.error(settings_path, *conflict);
     }
   }
   if (const Json* seeds = r.member(node, path, "seeds", true))

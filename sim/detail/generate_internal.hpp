@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -33,6 +34,12 @@ struct Candidate {
   Vec2 target;
   std::string description;
 };
+
+// Why settings that are each in range cannot give a valid world together (min_size above
+// max_size, a corridor narrower than min_gap, ...), or nullopt.
+std::optional<std::string> maze_settings_conflict(const SettingValues& settings);
+std::optional<std::string> barn_settings_conflict(const SettingValues& settings);
+std::optional<std::string> room_settings_conflict(const SettingValues& settings);
 
 // Each draws one candidate from `random` (a rejected candidate is followed by the next draw from
 // the same stream). Throw GeneratorError for settings that can never give a valid world.

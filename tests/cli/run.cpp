@@ -2,10 +2,12 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -44,7 +46,7 @@ std::filesystem::path fresh_directory(const std::string& prefix, const std::stri
 namespace {
 
 RunResult run_program(const std::vector<std::string>& args, const std::string& input, const std::string& cwd,
-                      const std::string& stdout_file) {
+                      const std::string& stdout_file, long long file_size_limit = -1) {
   int in_pipe[2], out_pipe[2], err_pipe[2];
   if (pipe(in_pipe) || pipe(out_pipe) || pipe(err_pipe)) throw std::runtime_error("pipe failed");
   const std::string program = fuzzynav_path();
@@ -69,6 +71,13 @@ RunResult run_program(const std::vector<std::string>& args, const std::string& i
     }
     dup2(err_pipe[1], 2);
     for (int fd : {in_pipe[0], in_pipe[1], out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) close(fd);
+    if (file_size_limit >= 0) {
+      // A disk that fills up: writes past the limit fail with EFBIG (SIGXFSZ ignored, as exec
+      // keeps it) instead of killing the process.
+      signal(SIGXFSZ, SIG_IGN);
+      const rlimit limit{static_cast<rlim_t>(file_size_limit), static_cast<rlim_t>(file_size_limit)};
+      setrlimit(RLIMIT_FSIZE, &limit);
+    }
     if (chdir(directory.c_str()) != 0) _exit(127);
     execv(program.c_str(), argv.data());
     _exit(127);
@@ -135,6 +144,10 @@ RunResult run_fuzzynav(const std::vector<std::string>& args, const std::string& 
 
 RunResult run_fuzzynav_stdout_to(const std::vector<std::string>& args, const std::string& stdout_file) {
   return run_program(args, {}, {}, stdout_file);
+}
+
+RunResult run_fuzzynav_file_size_limit(const std::vector<std::string>& args, long long bytes) {
+  return run_program(args, {}, {}, {}, bytes);
 }
 
 }  // namespace fuzzynav::test

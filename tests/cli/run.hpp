@@ -22,6 +22,10 @@ RunResult run_fuzzynav(const std::vector<std::string>& args, const std::string& 
 // The same with stdout written to `stdout_file` (e.g. /dev/full) instead of captured.
 RunResult run_fuzzynav_stdout_to(const std::vector<std::string>& args, const std::string& stdout_file);
 
+// The same with every file the program writes limited to `bytes` (RLIMIT_FSIZE): a write past it
+// fails as on a full disk.
+RunResult run_fuzzynav_file_size_limit(const std::vector<std::string>& args, long long bytes);
+
 std::string fuzzynav_path();
 std::string source_dir();
 

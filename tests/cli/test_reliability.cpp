@@ -13,6 +13,7 @@
 
 namespace fs = std::filesystem;
 using fuzzynav::test::run_fuzzynav;
+using fuzzynav::test::run_fuzzynav_file_size_limit;
 using fuzzynav::test::run_fuzzynav_stdout_to;
 
 namespace {
@@ -152,4 +153,93 @@ TEST_CASE("reliability: CSV files with a byte order mark, and malformed name=val
   const auto nameless = run_fuzzynav({"eval", kRulebase, "=0.5"});
   CHECK(nameless.exit_code == 2);
   CHECK(nameless.err.find("no input name") != std::string::npos);
+}
+
+TEST_CASE("reliability: a command that fails leaves none of its outputs", "[cli][reliability]") {
+  const fs::path dir = fresh_directory("sets");
+  // A disk that fills up after the first few kilobytes (RLIMIT_FSIZE): trace.csv fails, and
+  // neither scenario.json nor the directories made for the run may stay.
+  const auto run = run_fuzzynav_file_size_limit(
+      {"run", "scenarios/paper_labyrinth.json", "--out", (dir / "run" / "a").string()}, 32 * 1024);
+  CHECK(run.exit_code == 1);
+  CHECK(run.err.find("write failed") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "run"));
+  const auto compare = run_fuzzynav_file_size_limit(
+      {"compare", "scenarios/paper_labyrinth.json", "--out", (dir / "cmp").string()}, 32 * 1024);
+  CHECK(compare.exit_code == 1);
+  CHECK_FALSE(fs::exists(dir / "cmp"));
+  // One output cannot be written: the other, already made, is not left behind.
+  const auto generate = run_fuzzynav({"generate", "maze", "--seed", "1", "-o",
+                                      (dir / "no" / "x.json").string(), "--svg", (dir / "ok.svg").string()});
+  CHECK(generate.exit_code == 1);
+  CHECK(generate.err.find("the directory '" + (dir / "no").string() + "' does not exist") !=
+        std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "ok.svg"));
+  // An existing directory keeps what it held; a failed command adds nothing to it.
+  fs::create_directories(dir / "kept");
+  write_text(dir / "kept" / "notes.txt", "mine");
+  const auto into = run_fuzzynav_file_size_limit(
+      {"run", "scenarios/paper_labyrinth.json", "--out", (dir / "kept").string()}, 32 * 1024);
+  CHECK(into.exit_code == 1);
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(dir / "kept"))
+    left.push_back(entry.path().filename().string());
+  CHECK(left == std::vector<std::string>{"notes.txt"});
+  // The same commands with room to write succeed and leave their files.
+  const auto ok = run_fuzzynav({"run", "scenarios/paper_s_bend_low_mu.json", "--out", (dir / "ok").string()});
+  CHECK(ok.exit_code == 0);
+  CHECK(fs::exists(dir / "ok" / "metrics.json"));
+  CHECK(fs::exists(dir / "ok" / "trace.csv"));
+}
+
+TEST_CASE("reliability: '-' is stdout for every single-file output, and two outputs may not share a path",
+          "[cli][reliability]") {
+  const fs::path dir = fresh_directory("paths");
+  const auto mf = run_fuzzynav({"plot", "mf", kRulebase, "-o", "-"});
+  CHECK(mf.exit_code == 0);
+  CHECK(mf.out.rfind("<svg", 0) == 0);
+  CHECK(mf.err.find("-: membership functions") != std::string::npos);  // the summary moves to stderr
+  CHECK_FALSE(fs::exists(fs::path(fuzzynav::test::source_dir()) / "-"));
+  const auto svg =
+      run_fuzzynav({"generate", "maze", "--seed", "1", "-o", (dir / "m.json").string(), "--svg", "-"});
+  CHECK(svg.exit_code == 0);
+  CHECK(svg.out.rfind("<svg", 0) == 0);
+  CHECK(fs::exists(dir / "m.json"));
+  const auto same = run_fuzzynav({"generate", "maze", "--seed", "1", "-o", (dir / "same.svg").string(),
+                                  "--svg", (dir / "." / "same.svg").string()});
+  CHECK(same.exit_code == 2);
+  CHECK(same.err.find("-o and --svg name the same file") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "same.svg"));
+  const auto to_dir = run_fuzzynav({"plot", "mf", kRulebase, "-o", (dir / "sub").string() + "/"});
+  CHECK(to_dir.exit_code == 1);
+  CHECK(to_dir.err.find("it names a directory (a file name is needed)") != std::string::npos);
+}
+
+TEST_CASE("reliability: numbers and lists on the command line are checked, never clamped or swallowed",
+          "[cli][reliability]") {
+  const fs::path dir = fresh_directory("flags");
+  const std::string huge = "99999999999999999999999999";
+  for (const auto& command : std::vector<std::vector<std::string>>{
+           {"generate", "maze", "--seed", huge, "-o", (dir / "m.json").string()},
+           {"bench-engine", kRulebase, "--seed", huge},
+           {"validate", kRulebase, "--coverage", "--seed", huge},
+           {"bench-engine", kRulebase, "--n", "2000000000"},
+           {"bench-engine", kRulebase, "--n", huge},
+           {"generate", "room", "--seed", "1", "--min-size", "2", "--max-size", "1", "-o",
+            (dir / "r.json").string()},
+           {"bench", "scenarios/suites/smoke.json", "--controllers", ",", "--out", (dir / "b").string()},
+           {"bench", "scenarios/suites/smoke.json", "--mu", ",", "--out", (dir / "b").string()},
+           {"bench", "scenarios/suites/smoke.json", "--mu", "0.75,,0.45", "--out", (dir / "b").string()},
+       }) {
+    INFO(command[0] << " " << command[command.size() > 3 ? 3 : 1]);
+    const auto r = run_fuzzynav(command);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("see fuzzynav") != std::string::npos);
+    CHECK(r.err.find("std::") == std::string::npos);  // no exception text reaches a user
+    CHECK(r.err.find("--out is required") == std::string::npos);
+  }
+  const auto n = run_fuzzynav({"bench-engine", kRulebase, "--n", "2000000000"});
+  CHECK(n.err.find("from 1 to 1000000") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "m.json"));
+  CHECK_FALSE(fs::exists(dir / "b"));
 }

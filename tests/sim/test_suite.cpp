@@ -154,19 +154,31 @@ TEST_CASE("suite: expansion gives the same worlds whatever the thread count", "[
   CHECK(some.worlds[1].id == "r/5");
 }
 
-TEST_CASE("suite: a world that cannot be made is reported at its group's seeds", "[suite]") {
+TEST_CASE("suite: settings that conflict are refused by the reader, at the group's settings", "[suite]") {
+  // Each setting is in range, together they cannot give a world: refused before any world is
+  // generated (it used to surface only when the group's first world was made).
   const SuiteLoad load = parse(R"({"groups": [
     {"name": "ok", "generator": "maze", "settings": {"rows": 2, "cols": 2}, "seeds": [1]},
     {"name": "narrow", "generator": "maze", "settings": {"corridor_width": 0.9}, "seeds": [1]},
+    {"name": "sizes", "generator": "room", "settings": {"min_size": 2, "max_size": 1}, "seeds": [1]}]})");
+  CHECK_FALSE(load.suite);
+  REQUIRE(load.diagnostics.size() == 2);
+  CHECK(load.diagnostics[0].json_path == "/groups/1/settings");
+  CHECK(load.diagnostics[0].line == 3);
+  CHECK(load.diagnostics[0].message.find("a maze's corridor_width (0.9 m) must be at least min_gap") == 0);
+  CHECK(load.diagnostics[1].json_path == "/groups/2/settings");
+  CHECK(load.diagnostics[1].message.find("a room's min_size (2 m) must not exceed max_size (1 m)") == 0);
+}
+
+TEST_CASE("suite: a world that cannot be made is reported, the others are made", "[suite]") {
+  const SuiteLoad load = parse(R"({"groups": [
+    {"name": "ok", "generator": "maze", "settings": {"rows": 2, "cols": 2}, "seeds": [1]},
     {"name": "gone", "scenario": "/nonexistent.json"}]})");
   REQUIRE(load.suite);
   const SuiteWorlds worlds = expand_suite(*load.suite, Footprint{}, 2);
   CHECK(worlds.worlds.size() == 1);
-  REQUIRE(worlds.diagnostics.size() == 2);
-  CHECK(worlds.diagnostics[0].json_path == "/groups/1/seeds");
-  CHECK(worlds.diagnostics[0].line == 3);
-  CHECK(worlds.diagnostics[0].message.find("world narrow/1: a maze's corridor_width") == 0);
-  CHECK(worlds.diagnostics[1].file == "/nonexistent.json");
+  REQUIRE(worlds.diagnostics.size() == 1);
+  CHECK(worlds.diagnostics[0].file == "/nonexistent.json");
 }
 
 TEST_CASE("suite: the shipped suites load and hold what docs/benchmarks.md says", "[suite][shipped]") {
