@@ -1,39 +1,12 @@
-// What `run`, `compare` and `bench` share: loading the vehicle and the navigator (rulebase,
-// binding to the six navigator inputs, and one evaluator of the chosen engine) that a scenario
-// or a suite names, each error reported once as FILE:LINE:COL (or FILE: error: ...).
+// The navigator loader lives in the experiment library (experiment/navigator_loader.hpp), which
+// the runners of bench, sweep and tune share; the commands keep their app:: names for it.
 #pragma once
 
-#include <iosfwd>
-#include <memory>
-#include <optional>
-#include <string>
-
+#include "experiment/navigator_loader.hpp"
 #include "apps/rulebase_loader.hpp"
-#include "fuzzy_engine/evaluator.hpp"
-#include "sim/run.hpp"
-#include "vehicle/params.hpp"
 
 namespace fuzzynav::app {
-
-struct NavigatorSources {
-  std::string origin;       // the scenario or suite file, named when it names no rulebase
-  std::string origin_kind;  // "scenario" or "suite"
-  std::string vehicle;      // vehicle file; empty: the built-in Table A1
-  std::string rulebase;     // rulebase file; empty is an error naming `origin`
-  std::string engine;       // "native" or "fuzzylite"; empty: native
-};
-
-struct LoadedNavigator {
-  vehicle::Params vehicle;
-  LoadedRulebase rulebase;
-  std::unique_ptr<fuzzy::Evaluator> navigator;  // a prototype: each run clones it
-  sim::NavigatorBinding binding;
-  std::string engine;  // the backend's name
-};
-
-// Loads the vehicle and the rulebase, binds the navigator and builds its evaluator. The
-// rulebase is compiled once: by the native evaluator itself, or (fuzzylite) once to check that
-// the native engine takes it too. std::nullopt after printing the reason to `err`.
-std::optional<LoadedNavigator> load_navigator(const NavigatorSources& sources, std::ostream& err);
-
+using experiment::load_navigator;
+using experiment::LoadedNavigator;
+using experiment::NavigatorSources;
 }  // namespace fuzzynav::app

@@ -72,8 +72,8 @@ fuzzynav_fuzz_target(vehicle SOURCES fuzz_vehicle.cpp DICT dict/vehicle.dict MAX
   LIBS fuzzynav::vehicle
   SEEDS scenarios/vehicles/*.json tests/vehicle/data/*.json)
 fuzzynav_fuzz_target(eval_csv DICT dict/eval_csv.dict MAX_LEN 4096
-  SOURCES fuzz_eval_csv.cpp ${PROJECT_SOURCE_DIR}/apps/command.cpp ${PROJECT_SOURCE_DIR}/apps/cli_options.cpp ${PROJECT_SOURCE_DIR}/apps/rulebase_loader.cpp
-  LIBS CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::FUZZYLITE fuzzynav::sim
+  SOURCES fuzz_eval_csv.cpp ${PROJECT_SOURCE_DIR}/apps/command.cpp ${PROJECT_SOURCE_DIR}/apps/cli_options.cpp
+  LIBS CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::FUZZYLITE fuzzynav::experiment
   SEEDS fuzz/seeds/eval_csv/* rulebases/*.csv)
 fuzzynav_fuzz_target(suite SOURCES fuzz_suite.cpp DICT dict/suite.dict MAX_LEN 16384
   LIBS fuzzynav::sim

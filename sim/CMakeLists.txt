@@ -1,5 +1,5 @@
 fuzzynav_add_module(sim
   SOURCES output.cpp scenario.cpp world.cpp sensors.cpp navigator_adapter.cpp run.cpp run_output.cpp
-          grid_path.cpp generate_world.cpp generate_maze.cpp generate_barn.cpp generate_room.cpp suite.cpp batch.cpp
+          grid_path.cpp generate_world.cpp generate_maze.cpp generate_barn.cpp generate_room.cpp suite.cpp
   PUBLIC_DEPS fuzzynav::control fuzzynav::dsl fuzzynav::common
   PRIVATE_DEPS nlohmann_json::nlohmann_json Boost::headers)

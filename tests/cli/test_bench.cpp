@@ -3,6 +3,10 @@
 // refusals.
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -274,4 +278,109 @@ TEST_CASE("bench: --integrator reaches every run and survives bench-merge", "[cl
   CHECK(m.err.find("is not available as it was") == std::string::npos);
   CHECK(comparable_runs(merged) == comparable_runs(rk4));
   CHECK(nlohmann::json::parse(slurp(merged / "bench.json")).at("integrator") == "rk4");
+}
+
+// Issue 19, item 2: one writer per directory. A second bench into a directory that another
+// process is writing exits 1 naming the holder (the lock file's line), before it runs anything;
+// bench-merge refuses to read a directory still being written.
+TEST_CASE("bench: a directory being written is locked, the second writer names the holder", "[cli][bench]") {
+  const fs::path out = scratch("locked");
+  fs::create_directories(out);
+  const fs::path lock_file = out / ".fuzzynav-lock";
+  const int fd = ::open(lock_file.c_str(), O_RDWR | O_CREAT, 0644);
+  REQUIRE(fd >= 0);
+  REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+  const std::string holder = "pid 4242 on testhost (fuzzynav bench held-by-the-test, since now)\n";
+  REQUIRE(::write(fd, holder.data(), holder.size()) == static_cast<ssize_t>(holder.size()));
+  for (const bool resume : {false, true}) {
+    std::vector<std::string> flags{"--quiet"};
+    if (resume) flags.push_back("--resume");
+    const auto r = bench(out, flags);
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("is being written by pid 4242 on testhost (fuzzynav bench held-by-the-test") !=
+          std::string::npos);
+    CHECK_FALSE(fs::exists(out / "runs.jsonl"));
+  }
+  const auto merge = run_fuzzynav({"bench-merge", out.string(), "--out", scratch("locked_merge").string()});
+  CHECK(merge.exit_code == 1);
+  CHECK(merge.err.find("still being written by pid 4242") != std::string::npos);
+  ::close(fd);  // released (as by a kill -9 of the holder): the next writer takes the lock over
+  const auto after = bench(out, {"--quiet", "--controllers", "dynamic", "--mu", "0.75"});
+  CHECK(after.exit_code == 0);
+  CHECK_FALSE(fs::exists(lock_file));  // removed when the bench released it
+  CHECK(comparable_runs(out).size() == 3);
+}
+
+// Issue 19, item 2: lines repeated by two writers that raced (before the lock) are accepted by
+// --resume when they agree, wall-clock fields aside, and kept once; a disagreeing repeat is not.
+TEST_CASE("bench: --resume keeps a repeated run once when its records agree", "[cli][bench]") {
+  const fs::path out = scratch("duplicates");
+  REQUIRE(bench(out, {"--quiet", "--controllers", "dynamic"}).exit_code == 0);
+  const std::vector<std::string> runs = comparable_runs(out);
+  const std::vector<std::string> lines = lines_of(slurp(out / "runs.jsonl"));
+  REQUIRE(lines.size() == 6);
+  auto repeat = nlohmann::ordered_json::parse(lines[2]);
+  repeat["wall_time_s"] = 99.0;
+  repeat["real_time_factor"] = 0.25;
+  repeat["cpu_time_s"] = 98.0;
+  {
+    std::ofstream file(out / "runs.jsonl", std::ios::binary | std::ios::trunc);
+    file << lines[0] << "\n" << lines[2] << "\n" << lines[1] << "\n" << repeat.dump() << "\n";
+  }
+  const auto resumed = bench(out, {"--quiet", "--controllers", "dynamic", "--resume"});
+  INFO(resumed.err);
+  REQUIRE(resumed.exit_code == 0);
+  CHECK(resumed.err.find("1 line(s) repeat a run with the same results") != std::string::npos);
+  CHECK(resumed.out.find("6 runs (3 new)") != std::string::npos);
+  CHECK(comparable_runs(out) == runs);
+
+  auto other = nlohmann::ordered_json::parse(lines[2]);
+  other["energy_j"] = other["energy_j"].get<double>() + 1.0;
+  {
+    std::ofstream file(out / "runs.jsonl", std::ios::binary | std::ios::app);
+    file << other.dump() << "\n";
+  }
+  const auto refused = bench(out, {"--quiet", "--controllers", "dynamic", "--resume"});
+  CHECK(refused.exit_code == 1);
+  CHECK(refused.err.find("is already on line 3 with other results") != std::string::npos);
+}
+
+// Issue 19, item 11: bench-merge checks each record against the plan of the bench that made it,
+// as --resume does: a controller, a friction value or a world that the bench did not run, and a
+// record whose score its metrics contradict, are refused with the record's directory.
+TEST_CASE("bench: bench-merge refuses records that are not runs of the bench", "[cli][bench]") {
+  const fs::path good = scratch("merge_plan_good");
+  REQUIRE(bench(good, {"--quiet", "--controllers", "dynamic", "--mu", "0.75"}).exit_code == 0);
+  const std::vector<std::string> lines = lines_of(slurp(good / "runs.jsonl"));
+  REQUIRE(lines.size() == 3);
+  struct Edit {
+    const char* field;
+    nlohmann::ordered_json value;
+    const char* message;
+  };
+  const std::vector<Edit> edits{
+      {"controller", "turbo", "controller 'turbo' is not among its controllers"},
+      {"mu", 0.75000000001, "mu 0.75000000001 is not among its friction values"},
+      {"world", "../../etc/passwd", "the suite has no world '../../etc/passwd'"},
+      {"score", 0.4999, "has a score of 0.4999 where its trip time gives"},
+      {"world_index", 7, "does not describe the suite's world"},
+  };
+  for (const Edit& edit : edits) {
+    INFO(edit.field);
+    const fs::path shard = scratch(std::string("merge_plan_") + edit.field);
+    fs::create_directories(shard);
+    fs::copy_file(good / "bench.json", shard / "bench.json");
+    auto edited = nlohmann::ordered_json::parse(lines[0]);
+    edited[edit.field] = edit.value;
+    {
+      std::ofstream file(shard / "runs.jsonl", std::ios::binary);
+      file << edited.dump() << "\n" << lines[1] << "\n";
+    }
+    const fs::path merged = scratch(std::string("merge_plan_out_") + edit.field);
+    const auto r = run_fuzzynav({"bench-merge", shard.string(), "--out", merged.string()});
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("runs.jsonl: error: run ") != std::string::npos);
+    CHECK(r.err.find(edit.message) != std::string::npos);
+    CHECK_FALSE(fs::exists(merged / "runs.jsonl"));
+  }
 }

@@ -1,4 +1,4 @@
-#include "apps/rulebase_loader.hpp"
+#include "experiment/rulebase_loader.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -8,7 +8,7 @@
 #include "fuzzy_engine/engine.hpp"
 #include "dsl/rulebase.hpp"
 
-namespace fuzzynav::app {
+namespace fuzzynav::experiment {
 namespace {
 
 dsl::Diagnostic error(const std::string& file, std::string message) {
@@ -61,4 +61,4 @@ std::optional<LoadedRulebase> load_rulebase_or_report(const std::string& path, s
   return loaded;
 }
 
-}  // namespace fuzzynav::app
+}  // namespace fuzzynav::experiment

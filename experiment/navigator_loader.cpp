@@ -1,4 +1,4 @@
-#include "apps/navigator_loader.hpp"
+#include "experiment/navigator_loader.hpp"
 
 #include <ostream>
 
@@ -6,7 +6,7 @@
 #include "fuzzy_engine/engine.hpp"
 #include "vehicle/params_json.hpp"
 
-namespace fuzzynav::app {
+namespace fuzzynav::experiment {
 
 std::optional<LoadedNavigator> load_navigator(const NavigatorSources& sources, std::ostream& err) {
   LoadedNavigator n;
@@ -55,4 +55,4 @@ std::optional<LoadedNavigator> load_navigator(const NavigatorSources& sources, s
   return n;
 }
 
-}  // namespace fuzzynav::app
+}  // namespace fuzzynav::experiment

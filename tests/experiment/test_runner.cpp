@@ -1,4 +1,4 @@
-// The batch runner: the BARN score, shards, the runs.jsonl records (append, read back, cut-off
+// The experiment runner: the BARN score, shards, the runs.jsonl records (append, read back, cut-off
 // last line), the summaries, and runs that give the same metrics whatever the thread count.
 #include <catch2/catch.hpp>
 
@@ -10,16 +10,18 @@
 #include <sstream>
 
 #include "dsl/rulebase.hpp"
-#include "sim/batch.hpp"
+#include "experiment/runner.hpp"
+#include "experiment/summary.hpp"
 #include "sim/run_output.hpp"
 
 using namespace fuzzynav::sim;
+using namespace fuzzynav::experiment;
 namespace fs = std::filesystem;
 
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("fuzzynav_test_batch_" + name);
+  const fs::path dir = fs::temp_directory_path() / ("fuzzynav_test_runner_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -81,7 +83,7 @@ RunRecord record(std::string world, std::size_t index, std::string controller, d
 
 }  // namespace
 
-TEST_CASE("batch: the BARN score", "[batch]") {
+TEST_CASE("runner: the BARN score", "[runner]") {
   // t_opt = 10 s: a trip of up to 20 s scores 10 / 20; 40 s scores 10 / 40; beyond 80 s the clip
   // stops and the score is 10 / 80.
   CHECK(barn_score(true, 12.0, 10.0) == 0.5);
@@ -104,7 +106,7 @@ TEST_CASE("batch: the BARN score", "[batch]") {
   CHECK_FALSE(run_success(m));
 }
 
-TEST_CASE("batch: FNV-1a and the shards", "[batch]") {
+TEST_CASE("runner: FNV-1a and the shards", "[runner]") {
   // The published FNV-1a 64 test vectors (Fowler, Noll, Vo): "" and "a".
   CHECK(fnv1a64("") == 0xcbf29ce484222325ULL);
   CHECK(fnv1a64("a") == 0xaf63dc4c8601ec8cULL);
@@ -132,7 +134,7 @@ TEST_CASE("batch: FNV-1a and the shards", "[batch]") {
   }
 }
 
-TEST_CASE("batch: runs give the same metrics on 1 or 3 threads and run alone", "[batch]") {
+TEST_CASE("runner: runs give the same metrics on 1 or 3 threads and run alone", "[runner]") {
   const Shared shared;
   const std::vector<SuiteWorld> worlds = small_worlds();
   const std::vector<ControllerKind> controllers{ControllerKind::Kinematic, ControllerKind::Dynamic};
@@ -183,7 +185,7 @@ TEST_CASE("batch: runs give the same metrics on 1 or 3 threads and run alone", "
     CHECK(json["score"].get<double>() == 0.0);
 }
 
-TEST_CASE("batch: a run that cannot start stops the batch with its error", "[batch]") {
+TEST_CASE("runner: a run that cannot start stops the batch with its error", "[runner]") {
   Shared shared;
   std::vector<SuiteWorld> worlds = small_worlds();
   worlds[1].scenario.timing.navigation_period = 0.0105;  // not a whole number of 1 ms steps
@@ -196,7 +198,7 @@ TEST_CASE("batch: a run that cannot start stops the batch with its error", "[bat
   CHECK(done <= 2);
 }
 
-TEST_CASE("batch: records read back, a cut-off last line is detected and dropped", "[batch]") {
+TEST_CASE("runner: records read back, a cut-off last line is detected and dropped", "[runner]") {
   const Shared shared;
   const std::vector<SuiteWorld> worlds = small_worlds();
   const std::vector<ControllerKind> controllers{ControllerKind::Dynamic};
@@ -239,21 +241,39 @@ TEST_CASE("batch: records read back, a cut-off last line is detected and dropped
   CHECK_FALSE(read.truncated_tail);
   CHECK(read.records.size() == 3);
 
-  // A complete line that is not a record, and a run listed twice, are errors with their line.
+  // A run listed twice with the same results (wall-clock fields aside) is kept once (issue 19:
+  // two writers that raced before the directory was locked).
   {
+    auto again = nlohmann::ordered_json::parse(lines[0]);
+    again["wall_time_s"] = 123.0;
+    again["real_time_factor"] = 0.5;
     std::ofstream out(file, std::ios::app | std::ios::binary);
-    out << "{\"world\": 3}\n" << lines[0] << "\n";
+    out << again.dump() << "\n";
+  }
+  read = read_runs(file);
+  CHECK(read.diagnostics.empty());
+  CHECK(read.duplicates == 1);
+  CHECK(read.records.size() == 3);
+  CHECK(read.records[0].line == lines[0]);  // the first one is kept
+
+  // A complete line that is not a record, and a run listed twice with other results, are errors
+  // with their line.
+  {
+    auto other = nlohmann::ordered_json::parse(lines[0]);
+    other["path_length_m"] = other["path_length_m"].get<double>() + 1.0;
+    std::ofstream out(file, std::ios::app | std::ios::binary);
+    out << "{\"world\": 3}\n" << other.dump() << "\n";
   }
   read = read_runs(file);
   REQUIRE(read.diagnostics.size() == 2);
-  CHECK(read.diagnostics[0].line == 4);
+  CHECK(read.diagnostics[0].line == 5);
   CHECK(read.diagnostics[0].message == "not a run record: \"world\" must be a string");
-  CHECK(read.diagnostics[1].line == 5);
-  CHECK(read.diagnostics[1].message == "run " + runs[0].key + " is already on line 1");
+  CHECK(read.diagnostics[1].line == 6);
+  CHECK(read.diagnostics[1].message == "run " + runs[0].key + " is already on line 1 with other results");
   CHECK(read_runs(scratch("none") / "runs.jsonl").records.empty());
 }
 
-TEST_CASE("batch: each runs.jsonl line is refused beyond the JSON depth limit before parsing", "[batch]") {
+TEST_CASE("runner: each runs.jsonl line is refused beyond the JSON depth limit before parsing", "[runner]") {
   std::string reason;
   // 1 (the record) + 63 arrays = 64 levels, the limit: parsed, then not a record.
   CHECK_FALSE(parse_run_record("{\"world\": " + std::string(63, '[') + std::string(63, ']') + "}", reason));
@@ -267,7 +287,7 @@ TEST_CASE("batch: each runs.jsonl line is refused beyond the JSON depth limit be
   CHECK(reason == "invalid JSON: number overflow parsing '1e400' (beyond the range of a double)");
 }
 
-TEST_CASE("batch: summaries count the outcomes and do not depend on the record order", "[batch]") {
+TEST_CASE("runner: summaries count the outcomes and do not depend on the record order", "[runner]") {
   std::vector<RunRecord> records{
       record("a", 0, "dynamic", 0.75, true, 0.5, "goal_reached", 10.0),
       record("a", 0, "kinematic", 0.75, true, 0.25, "goal_reached", 20.0),

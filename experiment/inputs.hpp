@@ -1,0 +1,66 @@
+// The inputs of an experiment's runs beyond the worlds: which rulebase, vehicle, engine and
+// integrator (RunInputs, as a command line or a caller gives them), and those inputs loaded once
+// for a suite (BenchInputs: the vehicle, the compiled navigator, the runs' shared context).
+#pragma once
+
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "experiment/rulebase_loader.hpp"
+#include "experiment/runner.hpp"
+#include "fuzzy_engine/evaluator.hpp"
+#include "sim/suite.hpp"
+#include "vehicle/params.hpp"
+
+namespace fuzzynav::experiment {
+
+// What a command line (or a caller) chooses for every run of an experiment, each empty for "the
+// suite's (or scenario's) own". One struct, so that a new input (a navigator file, say) is added
+// in one place and reaches bench, sweep and tune alike.
+struct RunInputs {
+  std::string rulebase;    // rulebase file (.fll, .json, .fis); empty: the suite's
+  std::string vehicle;     // vehicle file; empty: the suite's, else the built-in Table A1
+  std::string engine;      // "native" or "fuzzylite"; empty: native
+  std::string integrator;  // a name of sim::integrator_names(); empty: each world's own
+};
+
+// The text hashed into every run's fingerprint for a navigator and vehicle (BatchContext::
+// fingerprint_inputs): the rulebase file's bytes (any format), the vehicle's parameters and the
+// engine. A caller with an in-memory rulebase (tune) passes its file text (e.g. FLL written from
+// the model) to get the fingerprints a bench of that file gets.
+std::string fingerprint_inputs(std::string_view rulebase_text, const vehicle::Params& vehicle,
+                               sim::EngineKind engine);
+
+// The shared context of runs: pointers into `vehicle` and `navigator`, which must outlive it.
+BatchContext make_context(const vehicle::Params& vehicle, const fuzzy::Evaluator& navigator,
+                          const sim::NavigatorBinding& binding, sim::EngineKind engine, double nominal_speed,
+                          std::string fingerprint_inputs);
+
+// A suite and everything its runs share. `context` points into this object: keep it in place
+// (it is returned in a unique_ptr for that reason).
+struct BenchInputs {
+  sim::Suite suite;
+  std::string suite_path;    // absolute
+  RunInputs given;           // as asked (paths absolute)
+  std::string vehicle_path;  // the vehicle file used, absolute; empty: Table A1
+  vehicle::Params vehicle;
+  LoadedRulebase rulebase;
+  std::unique_ptr<fuzzy::Evaluator> navigator;
+  BatchContext context;
+  sim::Footprint footprint;
+  // --integrator: every world's scenario gets it (absent: each world keeps its own).
+  std::optional<sim::IntegratorChoice> integrator;
+};
+
+// Loads the suite, the rulebase (`given.rulebase` if set, else the suite's), the vehicle
+// (`given.vehicle`, else the suite's, else Table A1) and binds the navigator. nullptr after
+// printing the reason to `err` (FILE:LINE:COL: error: ... where there is a position).
+std::unique_ptr<BenchInputs> load_bench_inputs(const std::string& suite_path, const RunInputs& given,
+                                               std::ostream& err);
+
+// The worlds as the bench runs them: with inputs.integrator applied.
+void apply_integrator(sim::SuiteWorlds& worlds, const BenchInputs& inputs);
+
+}  // namespace fuzzynav::experiment

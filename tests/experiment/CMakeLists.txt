@@ -1,0 +1,3 @@
+fuzzynav_add_test(experiment
+  SOURCES test_runner.cpp test_bench.cpp
+  LIBS fuzzynav::experiment nlohmann_json::nlohmann_json)
