@@ -14,6 +14,8 @@ fuzzynav_add_module(dsl
     detail/fll.cpp
     detail/fll_reader.cpp
     detail/fll_writer.cpp
+    detail/formula.cpp
+    detail/formula_compile.cpp
     detail/json_reader.cpp
     detail/json_writer.cpp
     detail/membership.cpp

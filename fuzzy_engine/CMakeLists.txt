@@ -2,7 +2,7 @@
 # fuzzylite is a PRIVATE dependency: no public header includes it (fuzzylite_bridge.hpp only
 # forward-declares fl::Engine).
 fuzzynav_add_module(fuzzy_engine
-  SOURCES names.cpp membership.cpp engine.cpp evaluate.cpp matlab.cpp evaluator.cpp fuzzylite_bridge.cpp
+  SOURCES names.cpp function.cpp membership.cpp engine.cpp evaluate.cpp matlab.cpp evaluator.cpp fuzzylite_bridge.cpp
           interval.cpp coverage.cpp
   PRIVATE_DEPS PkgConfig::FUZZYLITE)
 # The hot loop calls std::exp for every Gaussian term: call it through the GOT, not the PLT.

@@ -78,7 +78,7 @@ std::vector<Box> merge_boxes(std::vector<Box> boxes) {
 }
 
 bool same_proposition(const Proposition& a, const Proposition& b) {
-  return a.variable == b.variable && a.term == b.term && a.hedges == b.hedges;
+  return a.kind == b.kind && a.variable == b.variable && a.term == b.term && a.hedges == b.hedges;
 }
 
 bool pure_conjunction(const Rule& rule) {
@@ -216,6 +216,10 @@ ActivationEvaluator::ActivationEvaluator(const EngineModel& model, std::vector<R
     compiled.weight = rule.weight;
     compiled.program = rule.antecedent;
     for (const Proposition& p : rule.propositions) {
+      if (p.kind == VariableKind::Output)
+        throw std::invalid_argument("rule " + rule_label(ref) +
+                                    " tests an output variable (chained inference): the coverage "
+                                    "analysis covers rules over input variables only");
       if (p.variable < 0 || static_cast<std::size_t>(p.variable) >= model.inputs.size())
         throw std::invalid_argument("rule " + rule_label(ref) + " refers to a missing input");
       const auto input = static_cast<std::size_t>(p.variable);
@@ -361,13 +365,17 @@ std::vector<std::vector<std::size_t>> inputs_per_rule(const EngineModel& model,
   for (const RuleRef& ref : rules) {
     std::set<std::size_t> used;
     const Rule& rule = rule_of(model, ref);
-    for (const Proposition& p : rule.propositions) used.insert(static_cast<std::size_t>(p.variable));
-    // A Linear term reads every input.
     for (const Proposition& p : rule.propositions)
-      if (p.term != kNoTerm &&
-          std::holds_alternative<Linear>(model.inputs[static_cast<std::size_t>(p.variable)]
-                                             .terms[static_cast<std::size_t>(p.term)]
-                                             .shape))
+      if (p.kind == VariableKind::Input) used.insert(static_cast<std::size_t>(p.variable));
+    // A Linear term reads every input (so may a Function).
+    for (const Proposition& p : rule.propositions)
+      if (p.kind == VariableKind::Input && p.term != kNoTerm &&
+          (std::holds_alternative<Linear>(model.inputs[static_cast<std::size_t>(p.variable)]
+                                              .terms[static_cast<std::size_t>(p.term)]
+                                              .shape) ||
+           std::holds_alternative<Function>(model.inputs[static_cast<std::size_t>(p.variable)]
+                                                .terms[static_cast<std::size_t>(p.term)]
+                                                .shape)))
         for (std::size_t i = 0; i < model.inputs.size(); ++i) used.insert(i);
     out.emplace_back(used.begin(), used.end());
   }

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "fuzzy_engine/detail/compiled_engine.hpp"
+#include "fuzzy_engine/function.hpp"
 #include "fuzzy_engine/membership.hpp"
 #include "fuzzy_engine/names.hpp"
 #include "fuzzy_engine/operators.hpp"
@@ -36,8 +37,12 @@ std::string rule_name(const RuleBlock& block, std::size_t index, const Rule& rul
   return name;
 }
 
-void check_terms(const std::vector<Term>& terms, const std::string& variable) {
+void check_terms(const std::vector<Term>& terms, const std::string& variable, const EngineModel& model) {
   for (const Term& term : terms) {
+    if (const auto* function = std::get_if<Function>(&term.shape)) {
+      const std::string problem = check_function(*function, model.inputs.size(), model.outputs.size());
+      if (!problem.empty()) fail("term '" + term.name + "' of variable '" + variable + "': " + problem);
+    }
     if (const auto* discrete = std::get_if<Discrete>(&term.shape)) {
       if (discrete->points.empty())
         fail("term '" + term.name + "' of variable '" + variable +
@@ -78,7 +83,7 @@ class Compiler {
 
   void compile_inputs() {
     for (const InputVariable& in : model_.inputs) {
-      check_terms(in.terms, in.name);
+      check_terms(in.terms, in.name, model_);
       e_->inputs.push_back({in.minimum, in.maximum, in.lock_range});
     }
   }
@@ -105,8 +110,39 @@ class Compiler {
     return begin;
   }
 
+  // The value index a proposition over an output variable reads (chained inference).
+  std::int32_t compile_output_proposition(const Proposition& p, const std::string& where) {
+    if (p.variable < 0 || static_cast<std::size_t>(p.variable) >= model_.outputs.size())
+      fail(where + ": the antecedent refers to output variable #" + std::to_string(p.variable) +
+           ", but the engine has " + std::to_string(model_.outputs.size()) + " output variables");
+    const OutputVariable& variable = model_.outputs[static_cast<std::size_t>(p.variable)];
+    const bool any = p.term == kNoTerm || (!p.hedges.empty() && p.hedges.back() == Hedge::Any);
+    if (!any && (p.term < 0 || static_cast<std::size_t>(p.term) >= variable.terms.size()))
+      fail(where + ": the antecedent refers to term #" + std::to_string(p.term) + " of output variable '" +
+           variable.name + "', which has " + std::to_string(variable.terms.size()) + " terms");
+    if (!variable.enabled) return constant_value(0.0);
+    if (any) return any_value(p.hedges);
+    detail::OutputValue value;
+    value.output = p.variable;
+    value.term = p.term;
+    value.hedge_begin = add_hedges(p.hedges);
+    value.hedge_count = static_cast<std::uint32_t>(p.hedges.size());
+    output_values_.push_back(value);
+    rule_output_values_.push_back(static_cast<std::uint32_t>(output_values_.size() - 1));
+    return kOutputBase + static_cast<std::int32_t>(output_values_.size() - 1);
+  }
+
+  // `x is [hedges] any`: fuzzylite never evaluates the term, the hedges apply to 1.
+  std::int32_t any_value(const std::vector<Hedge>& hedges) {
+    double value = 1.0;
+    const std::size_t n = hedges.size() - (!hedges.empty() && hedges.back() == Hedge::Any ? 1 : 0);
+    for (std::size_t i = n; i-- > 0;) value = hedge(hedges[i], value);
+    return constant_value(value);
+  }
+
   // The value index a proposition reads (see detail::HedgedValue).
   std::int32_t compile_proposition(const Proposition& p, const std::string& where) {
+    if (p.kind == VariableKind::Output) return compile_output_proposition(p, where);
     if (p.variable < 0 || static_cast<std::size_t>(p.variable) >= model_.inputs.size())
       fail(where + ": the antecedent refers to input variable #" + std::to_string(p.variable) +
            ", but the engine has " + std::to_string(model_.inputs.size()) + " input variables");
@@ -117,13 +153,7 @@ class Compiler {
            variable.name + "', which has " + std::to_string(variable.terms.size()) + " terms");
     if (!variable.enabled)
       return constant_value(0.0);  // fuzzylite: 0 over a disabled variable, hedges or not
-    if (any) {
-      // `x is [hedges] any`: fuzzylite never evaluates the term, the hedges apply to 1.
-      double value = 1.0;
-      const std::size_t n = p.hedges.size() - (!p.hedges.empty() && p.hedges.back() == Hedge::Any ? 1 : 0);
-      for (std::size_t i = n; i-- > 0;) value = hedge(p.hedges[i], value);
-      return constant_value(value);
-    }
+    if (any) return any_value(p.hedges);
     const std::int32_t slot = slot_for(p.variable, p.term);
     if (p.hedges.empty()) return slot;
     const auto key = std::make_pair(slot, p.hedges);
@@ -138,9 +168,10 @@ class Compiler {
     return index;
   }
 
-  // Constants and hedged values get their final indices once the slots are known: until
-  // then they are numbered from kConstantBase and negatively.
+  // Constants, hedged values and output values get their final indices once the slots are
+  // known: until then they are numbered from kConstantBase, negatively and from kOutputBase.
   static constexpr std::int32_t kConstantBase = 1 << 30;
+  static constexpr std::int32_t kOutputBase = 1 << 29;
   std::int32_t constant_value(double value) {
     constants_.push_back(value);
     return kConstantBase + static_cast<std::int32_t>(constants_.size() - 1);
@@ -149,7 +180,9 @@ class Compiler {
   std::int32_t final_index(std::int32_t provisional) const {
     const auto slots = static_cast<std::int32_t>(e_->slot_count);
     const auto hedged = static_cast<std::int32_t>(hedged_values_.size());
+    const auto constants = static_cast<std::int32_t>(constants_.size());
     if (provisional >= kConstantBase) return slots + hedged + (provisional - kConstantBase);
+    if (provisional >= kOutputBase) return slots + hedged + constants + (provisional - kOutputBase);
     if (provisional < 0) return slots + (-1 - provisional);
     return provisional;
   }
@@ -189,7 +222,12 @@ class Compiler {
       if (instruction.op == detail::OpCode::Value) instruction.value = final_index(instruction.value);
     e_->hedged_values = hedged_values_;
     e_->constants = constants_;
-    e_->value_count = e_->slot_count + hedged_values_.size() + constants_.size();
+    e_->static_value_count = e_->slot_count + hedged_values_.size() + constants_.size();
+    e_->output_values = output_values_;
+    for (std::size_t k = 0; k < output_values_.size(); ++k)
+      e_->output_values[k].value = static_cast<std::uint32_t>(e_->static_value_count + k);
+    e_->value_count = e_->static_value_count + output_values_.size();
+    e_->rule_output_values = rule_output_values_;
     for (std::size_t b = 0; b < e_->blocks.size(); ++b) {
       detail::BlockSpec& block = e_->blocks[b];
       block.min_folds_only = true;
@@ -199,7 +237,9 @@ class Compiler {
         block.min_folds_only = block.min_folds_only && rule.shape == detail::AntecedentShape::Fold &&
                                (rule.fold_size == 1 ||
                                 (rule.fold_op == detail::OpCode::And && block.conjunction == TNorm::Minimum));
+        block.chained = block.chained || rule.output_value_count > 0;
       }
+      block.min_folds_only = block.min_folds_only && !block.chained;
     }
   }
 
@@ -231,6 +271,7 @@ class Compiler {
         rs.weight = rule.weight;
         if (!std::isfinite(rule.weight)) fail(where + ": the weight must be a finite number");
         rs.program_begin = static_cast<std::uint32_t>(e_->program.size());
+        rs.output_value_begin = static_cast<std::uint32_t>(rule_output_values_.size());
         std::size_t depth = 0;
         bool uses_and = false, uses_or = false;
         for (const AntecedentNode& node : rule.antecedent) {
@@ -260,6 +301,8 @@ class Compiler {
                                                 : ": malformed antecedent program (it leaves " +
                                                       std::to_string(depth) + " values)"));
         rs.program_size = static_cast<std::uint32_t>(e_->program.size() - rs.program_begin);
+        rs.output_value_count =
+            static_cast<std::uint32_t>(rule_output_values_.size() - rs.output_value_begin);
         if (block.enabled && uses_and && !block.conjunction)
           fail(where + " uses `and`, but " + block_name + " has no conjunction operator");
         if (block.enabled && uses_or && !block.disjunction)
@@ -303,7 +346,7 @@ class Compiler {
     for (std::size_t o = 0; o < model_.outputs.size(); ++o) {
       const OutputVariable& out = model_.outputs[o];
       const std::string where = "output variable '" + out.name + "'";
-      check_terms(out.terms, out.name);
+      check_terms(out.terms, out.name, model_);
       const OutputUse& use = uses_[o];
       detail::OutputSpec spec;
       spec.enabled = out.enabled;
@@ -360,8 +403,10 @@ class Compiler {
     spec.dynamic_row.assign(spec.terms.size(), kNone);
     bool finite_non_negative = true;
     for (std::size_t t = 0; t < spec.terms.size(); ++t) {
-      if (std::holds_alternative<Linear>(spec.terms[t])) {
-        // A Linear term's "membership" depends on the inputs: sampled at each evaluation.
+      const auto* function = std::get_if<Function>(&spec.terms[t]);
+      if (std::holds_alternative<Linear>(spec.terms[t]) || (function && reads_variables(function->program))) {
+        // The "membership" of a Linear term, or of a formula over variables, depends on the
+        // evaluation (inputs, the outputs' values): sampled at each one.
         spec.dynamic_row[t] = static_cast<std::int32_t>(spec.dynamic_rows++);
         finite_non_negative = false;
         continue;
@@ -431,6 +476,7 @@ class Compiler {
       reals = (reals + detail::kLanes - 1) / detail::kLanes * detail::kLanes;
       out.reals_aggregated_right = take_reals(out.samples_right.empty() ? 0 : out.padded);
       out.reals_dynamic = take_reals(out.dynamic_rows * out.padded);
+      out.reals_dynamic_right = take_reals(out.samples_right.empty() ? 0 : out.dynamic_rows * out.padded);
       out.reals_combined = take_reals(2 * out.terms.size());  // per term, then compacted
     }
     for (detail::ConsequentSpec& c : e_->consequents) {
@@ -450,6 +496,8 @@ class Compiler {
   std::map<std::pair<std::int32_t, std::vector<Hedge>>, std::int32_t> hedged_;
   std::vector<detail::HedgedValue> hedged_values_;
   std::vector<double> constants_;
+  std::vector<detail::OutputValue> output_values_;
+  std::vector<std::uint32_t> rule_output_values_;  // per rule (RuleSpec::output_value_begin)
   std::vector<OutputUse> uses_ = std::vector<OutputUse>(model_.outputs.size());
   std::vector<std::size_t> capacity_ = std::vector<std::size_t>(model_.outputs.size(), 0);
 };

@@ -11,6 +11,7 @@
 #include "fuzzy_engine/detail/compiled_engine.hpp"
 #include "fuzzy_engine/detail/term_membership.hpp"
 #include "fuzzy_engine/engine.hpp"
+#include "fuzzy_engine/function.hpp"
 #include "fuzzy_engine/membership.hpp"
 #include "fuzzy_engine/operators.hpp"
 
@@ -225,8 +226,9 @@ class Evaluation {
       value[g.slot] = g.height * std::exp((-d * d) / g.denominator);  // NaN input -> NaN, as fuzzylite
     }
     const std::span<const double> inputs(in, e_.inputs.size());
+    const std::span<const double> outputs = output_values();  // a Function term may read them
     for (const detail::ShapeSlot& s : e_.shape_slots)
-      value[s.slot] = membership(s.shape, in[s.input], inputs);
+      value[s.slot] = membership(s.shape, in[s.input], inputs, outputs);
     double* hedged = value + e_.slot_count;
     for (std::size_t h = 0; h < e_.hedged_values.size(); ++h) {
       const detail::HedgedValue& v = e_.hedged_values[h];
@@ -234,8 +236,34 @@ class Evaluation {
     }
     // Without NaNs (the common case), fuzzylite's NaN-ignoring min/max are plain min/max.
     bool nan = false;
-    for (std::size_t v = 0; v < e_.value_count; ++v) nan |= value[v] != value[v];
+    for (std::size_t v = 0; v < e_.static_value_count; ++v) nan |= value[v] != value[v];
     values_have_nan_ = nan;
+  }
+
+  // The output variables' values as fuzzylite's OutputVariable::getValue() returns them now:
+  // the previous evaluation's during fuzzification and rule activation; while outputs are
+  // defuzzified one after the other, the new values of those before.
+  std::span<const double> output_values() const noexcept {
+    return {reals_ + e_.reals_last_value, e_.outputs.size()};
+  }
+
+  // Chained inference: the degree to which the rules so far activated `term` of `output`
+  // (fuzzylite's Aggregated::activationDegree), for each output proposition `rule` reads.
+  void refresh_output_values(const detail::RuleSpec& rule) noexcept {
+    double* value = reals_ + e_.reals_values;
+    for (std::uint32_t k = 0; k < rule.output_value_count; ++k) {
+      const detail::OutputValue& v = e_.output_values[e_.rule_output_values[rule.output_value_begin + k]];
+      const OutputSpec& out = e_.outputs[static_cast<std::size_t>(v.output)];
+      const double* degree = reals_ + out.reals_activation_degree;
+      const std::int32_t* term = ints_ + out.ints_activation_term;
+      const auto count = static_cast<std::size_t>(ints_[out.ints_activation_count]);
+      double result = 0.0;
+      for (std::size_t a = 0; a < count; ++a) {
+        if (term[a] != v.term) continue;
+        result = out.has_aggregation ? snorm(out.aggregation, result, degree[a]) : result + degree[a];
+      }
+      value[v.value] = apply_hedges(result, v.hedge_begin, v.hedge_count);
+    }
   }
 
   double apply_hedges(double value, std::uint32_t begin, std::uint32_t count) const noexcept {
@@ -250,14 +278,15 @@ class Evaluation {
     return degree;
   }
 
-  double fold_antecedent(const detail::RuleSpec& rule, const detail::BlockSpec& block) const noexcept {
+  double fold_antecedent(const detail::RuleSpec& rule, const detail::BlockSpec& block,
+                         bool maybe_nan) const noexcept {
     const double* values = reals_ + e_.reals_values;
     const std::uint32_t* index = e_.fold_values.data() + rule.fold_begin;
     const std::uint32_t n = rule.fold_size;
     if (n == 1) return values[index[0]];
     if (rule.fold_op == detail::OpCode::And) {
       if (block.conjunction == TNorm::Minimum) {
-        if (values_have_nan_) return fold(values, index, n, detail::fl_min);
+        if (maybe_nan) return fold(values, index, n, detail::fl_min);
         return fold(values, index, n, [](double a, double b) { return a < b ? a : b; });
       }
       if (block.conjunction == TNorm::AlgebraicProduct)
@@ -266,7 +295,7 @@ class Evaluation {
       return fold(values, index, n, [norm](double a, double b) { return tnorm(norm, a, b); });
     }
     if (block.disjunction == SNorm::Maximum) {
-      if (values_have_nan_) return fold(values, index, n, detail::fl_max);
+      if (maybe_nan) return fold(values, index, n, detail::fl_max);
       return fold(values, index, n, [](double a, double b) { return a > b ? a : b; });
     }
     const SNorm norm = block.disjunction;
@@ -297,8 +326,12 @@ class Evaluation {
   }
 
   double antecedent(const detail::RuleSpec& rule, const detail::BlockSpec& block) noexcept {
-    return rule.shape == detail::AntecedentShape::Fold ? fold_antecedent(rule, block)
-                                                       : program_antecedent(rule, block);
+    // Output values (chained inference) are not covered by the NaN check of fuzzify().
+    const bool chained = rule.output_value_count > 0;
+    if (chained) refresh_output_values(rule);
+    return rule.shape == detail::AntecedentShape::Fold
+               ? fold_antecedent(rule, block, values_have_nan_ || chained)
+               : program_antecedent(rule, block);
   }
 
   // Every rule of the block is a fold of Minimum-`and`s (or one proposition) and no value is
@@ -352,6 +385,13 @@ class Evaluation {
     const Activation& activation = block.activation;
     switch (activation.kind) {
       case ActivationKind::General:
+        if (block.chained) {  // a rule may read what the rules before it activated
+          for (std::size_t r = begin; r < end; ++r) {
+            compute(r, block);
+            trigger(r, block);
+          }
+          return;
+        }
         // Degrees do not depend on what earlier rules triggered: compute them all, then trigger.
         if (block.min_folds_only && !values_have_nan_) {
           compute_min_folds(begin, end);
@@ -440,19 +480,41 @@ class Evaluation {
 
   const double* row(const OutputSpec& out, const double* samples, std::int32_t term) const noexcept {
     const std::int32_t dynamic = out.dynamic_row[static_cast<std::size_t>(term)];
-    if (dynamic != detail::kNone)
-      return reals_ + out.reals_dynamic + static_cast<std::size_t>(dynamic) * out.padded;
+    if (dynamic != detail::kNone) {
+      const std::size_t rows = samples == out.samples.data() ? out.reals_dynamic : out.reals_dynamic_right;
+      return reals_ + rows + static_cast<std::size_t>(dynamic) * out.padded;
+    }
     return samples + static_cast<std::size_t>(term) * out.padded;
   }
 
+  // The rows of the terms that depend on the evaluation: a Linear term is one value at every
+  // point; a Function over variables is evaluated at each point (for the Bisector also at its
+  // right-side points, stored like samples_right).
   void fill_dynamic_rows(const OutputSpec& out) noexcept {
     const std::span<const double> inputs(reals_ + e_.reals_inputs, e_.inputs.size());
+    const std::span<const double> outputs = output_values();
+    const auto n = static_cast<std::size_t>(out.resolution);
     for (std::size_t t = 0; t < out.terms.size(); ++t) {
       const std::int32_t dynamic = out.dynamic_row[t];
       if (dynamic == detail::kNone) continue;
       double* r = reals_ + out.reals_dynamic + static_cast<std::size_t>(dynamic) * out.padded;
+      if (const auto* function = std::get_if<Function>(&out.terms[t])) {
+        for (std::size_t i = 0; i < n; ++i)
+          r[i] = evaluate_function(function->program, out.x[i], inputs, outputs);
+        if (!out.samples_right.empty()) {
+          double* right = reals_ + out.reals_dynamic_right + static_cast<std::size_t>(dynamic) * out.padded;
+          for (std::size_t j = 0; j < n; ++j)
+            right[n - 1 - j] = evaluate_function(
+                function->program, out.maximum - (static_cast<double>(j) + 0.5) * out.dx, inputs, outputs);
+        }
+        continue;
+      }
       const double value = membership(out.terms[t], 0.0, inputs);
       std::fill(r, r + out.resolution, value);
+      if (!out.samples_right.empty()) {
+        double* right = reals_ + out.reals_dynamic_right + static_cast<std::size_t>(dynamic) * out.padded;
+        std::fill(right, right + out.resolution, value);
+      }
     }
   }
 
@@ -599,6 +661,7 @@ class Evaluation {
     const double* degree = reals_ + out.reals_activation_degree;
     const std::int32_t* term = ints_ + out.ints_activation_term;
     const std::span<const double> inputs(reals_ + e_.reals_inputs, e_.inputs.size());
+    const std::span<const double> outputs = output_values();
     // Automatic: each term by its own type, as fuzzylite does (checked by experiment): Constant
     // and Linear terms give their value, the others their Tsukamoto value. tsukamoto() of a
     // Constant or Linear term is its value, so Automatic is Tsukamoto.
@@ -609,8 +672,8 @@ class Evaluation {
       const double w = degree[k];
       const TermShape& shape = out.terms[static_cast<std::size_t>(term[k])];
       const double z = type == WeightedType::TakagiSugeno
-                           ? membership(shape, w, inputs)
-                           : tsukamoto(shape, w, out.minimum, out.maximum, inputs);
+                           ? membership(shape, w, inputs, outputs)
+                           : tsukamoto(shape, w, out.minimum, out.maximum, inputs, outputs);
       sum += w * z;
       weights += w;
     }
@@ -663,6 +726,11 @@ void evaluate(const Engine& engine, std::span<const double> inputs, Workspace& w
 void evaluate(const Engine& engine, std::span<const double> inputs, Workspace& workspace,
               std::span<double> outputs, Trace& trace) {
   std::vector<double> values(engine.output_count(), kNaN);
+  std::vector<double> previous_outputs;  // what a Function term read during fuzzification
+  if (workspace.belongs_to(engine)) {
+    const double* reals = WorkspaceAccess::reals(workspace) + engine.compiled().reals_last_value;
+    previous_outputs.assign(reals, reals + engine.output_count());
+  }
   evaluate(engine, inputs, workspace, values);
   std::copy_n(values.begin(), std::min(values.size(), outputs.size()), outputs.begin());
   trace = Trace{};
@@ -674,7 +742,7 @@ void evaluate(const Engine& engine, std::span<const double> inputs, Workspace& w
   for (std::size_t i = 0; i < e.inputs.size(); ++i) {
     std::vector<double> degrees;
     for (const Term& term : e.model.inputs[i].terms)
-      degrees.push_back(membership(term.shape, trace.inputs[i], trace.inputs));
+      degrees.push_back(membership(term.shape, trace.inputs[i], trace.inputs, previous_outputs));
     trace.input_degrees.push_back(std::move(degrees));
   }
   for (std::size_t r = 0; r < e.rules.size(); ++r)

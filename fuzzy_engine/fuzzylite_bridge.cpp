@@ -9,6 +9,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "fuzzy_engine/function.hpp"
 #include "fuzzy_engine/names.hpp"
 
 namespace fuzzynav::fuzzy {
@@ -68,6 +69,8 @@ fl::Term* new_fl_term(const Term& term, const fl::Engine* engine) {
           return new fl::Triangle(n, t.vertex_a, t.vertex_b, t.vertex_c, t.height);
         else if constexpr (std::is_same_v<T, ZShape>)
           return new fl::ZShape(n, t.start, t.end, t.height);
+        else if constexpr (std::is_same_v<T, Function>)
+          return new fl::Function(n, t.formula, engine);  // loaded once every variable exists
       },
       term.shape);
 }
@@ -174,7 +177,56 @@ const std::string* checked_term(const Variable& variable, std::int32_t term) {
 
 // ---- fuzzylite -> model ------------------------------------------------------------------
 
-TermShape shape_from_fl(const fl::Term& term) {
+// fuzzylite's parse tree of a formula -> a postfix program. A binary node evaluates
+// `binary(right, left)`: its right child is the first operand (Function::Node::evaluate).
+void program_from_fl(const fl::Function::Node* node, const fl::Engine* engine, const std::string& where,
+                     std::vector<FunctionStep>& program, int depth) {
+  if (!node) fail(where + ": malformed formula tree");
+  if (depth > 256) fail(where + ": formula nested too deeply");
+  if (node->element) {
+    const auto op = find_function_step(node->element->name);
+    if (!op || info_of(*op).arity != node->element->arity)
+      fail(where + ": unsupported formula element " + node->element->name);
+    if (node->element->arity == 2) {
+      program_from_fl(node->right.get(), engine, where, program, depth + 1);
+      program_from_fl(node->left.get(), engine, where, program, depth + 1);
+    } else {
+      program_from_fl(node->left.get(), engine, where, program, depth + 1);
+    }
+    program.push_back({*op, 0, 0.0});
+    return;
+  }
+  if (!node->variable.empty()) {
+    if (node->variable == "x") {
+      program.push_back({FunctionOp::X, 0, 0.0});
+      return;
+    }
+    if (engine) {
+      for (std::size_t i = 0; i < engine->numberOfInputVariables(); ++i)
+        if (engine->getInputVariable(i)->getName() == node->variable) {
+          program.push_back({FunctionOp::Input, static_cast<std::int32_t>(i), 0.0});
+          return;
+        }
+      for (std::size_t i = 0; i < engine->numberOfOutputVariables(); ++i)
+        if (engine->getOutputVariable(i)->getName() == node->variable) {
+          program.push_back({FunctionOp::Output, static_cast<std::int32_t>(i), 0.0});
+          return;
+        }
+    }
+    fail(where + ": the formula refers to unknown variable " + node->variable);
+  }
+  program.push_back({FunctionOp::Number, 0, node->value});
+}
+
+TermShape shape_from_fl(const fl::Term& term, const fl::Engine* engine) {
+  if (auto* t = dynamic_cast<const fl::Function*>(&term)) {
+    Function function;
+    function.formula = t->getFormula();
+    const std::string where = "term '" + term.getName() + "' (Function " + function.formula + ")";
+    if (!t->root()) fail(where + ": fuzzylite did not load the formula");
+    program_from_fl(t->root(), engine, where, function.program, 0);
+    return function;
+  }
   const double h = term.getHeight();
   if (auto* t = dynamic_cast<const fl::Bell*>(&term))
     return Bell{t->getCenter(), t->getWidth(), t->getSlope(), h};
@@ -213,9 +265,10 @@ TermShape shape_from_fl(const fl::Term& term) {
   fail("term '" + term.getName() + "' has type " + term.className() + ", which fuzzynav does not support");
 }
 
-std::vector<Term> terms_from_fl(const fl::Variable& variable) {
+std::vector<Term> terms_from_fl(const fl::Variable& variable, const fl::Engine* engine) {
   std::vector<Term> terms;
-  for (const fl::Term* term : variable.terms()) terms.push_back(Term{term->getName(), shape_from_fl(*term)});
+  for (const fl::Term* term : variable.terms())
+    terms.push_back(Term{term->getName(), shape_from_fl(*term, engine)});
   return terms;
 }
 
@@ -290,13 +343,20 @@ std::int32_t index_of(const std::vector<Pointer>& items, const void* item) {
   return -1;
 }
 
+// `variables` are where the proposition's variable may be; an antecedent also looks in
+// `outputs` (chained inference).
 Proposition proposition_from_fl(const fl::Proposition& p, const std::vector<const fl::Variable*>& variables,
-                                const std::string& rule_text) {
+                                const std::string& rule_text,
+                                const std::vector<const fl::Variable*>* outputs = nullptr) {
   Proposition proposition;
   proposition.variable = index_of(variables, p.variable);
+  if (proposition.variable < 0 && outputs) {
+    proposition.variable = index_of(*outputs, p.variable);
+    proposition.kind = VariableKind::Output;
+  }
   if (proposition.variable < 0)
     fail("rule '" + rule_text + "': variable '" + (p.variable ? p.variable->getName() : "?") +
-         "' cannot appear there (fuzzynav rules read input variables and write output variables)");
+         "' cannot appear there (a consequent concludes an output variable)");
   for (const fl::Hedge* h : p.hedges) {
     const auto hedge = find_name(hedge_names(), h->name());
     if (!hedge) fail("rule '" + rule_text + "': unsupported hedge " + h->name());
@@ -312,18 +372,18 @@ Proposition proposition_from_fl(const fl::Proposition& p, const std::vector<cons
 }
 
 void antecedent_from_fl(const fl::Expression* node, const std::vector<const fl::Variable*>& inputs,
-                        Rule& rule) {
+                        const std::vector<const fl::Variable*>& outputs, Rule& rule) {
   if (!node) fail("rule '" + rule.text + "' has an empty antecedent");
   if (node->type() == fl::Expression::Proposition) {
     rule.propositions.push_back(
-        proposition_from_fl(*static_cast<const fl::Proposition*>(node), inputs, rule.text));
+        proposition_from_fl(*static_cast<const fl::Proposition*>(node), inputs, rule.text, &outputs));
     rule.antecedent.push_back(
         {AntecedentNode::Kind::Proposition, static_cast<std::int32_t>(rule.propositions.size() - 1)});
     return;
   }
   const auto* op = static_cast<const fl::Operator*>(node);
-  antecedent_from_fl(op->left, inputs, rule);
-  antecedent_from_fl(op->right, inputs, rule);
+  antecedent_from_fl(op->left, inputs, outputs, rule);
+  antecedent_from_fl(op->right, inputs, outputs, rule);
   if (op->name == fl::Rule::andKeyword())
     rule.antecedent.push_back({AntecedentNode::Kind::And, 0});
   else if (op->name == fl::Rule::orKeyword())
@@ -360,9 +420,14 @@ std::string fuzzylite_rule_text(const EngineModel& model, const Rule& rule) {
       if (node.proposition < 0 || static_cast<std::size_t>(node.proposition) >= rule.propositions.size())
         fail("rule '" + rule.text + "': antecedent refers to a missing proposition");
       const Proposition& p = rule.propositions[static_cast<std::size_t>(node.proposition)];
-      const InputVariable& variable = checked(model.inputs, p.variable, "input");
       std::string text;
-      append_proposition(text, variable.name, p.hedges, checked_term(variable, p.term));
+      if (p.kind == VariableKind::Output) {
+        const OutputVariable& variable = checked(model.outputs, p.variable, "output");
+        append_proposition(text, variable.name, p.hedges, checked_term(variable, p.term));
+      } else {
+        const InputVariable& variable = checked(model.inputs, p.variable, "input");
+        append_proposition(text, variable.name, p.hedges, checked_term(variable, p.term));
+      }
       stack.push_back(std::move(text));
     } else {
       if (stack.size() < 2) fail("rule '" + rule.text + "': malformed antecedent program");
@@ -407,6 +472,17 @@ FuzzyliteEngine fuzzylite_from_model(const EngineModel& model) {
     variable->setLockPreviousValue(out.lock_previous);
     for (const Term& term : out.terms) variable->addTerm(new_fl_term(term, engine.get()));
   }
+  // A Function term evaluates itself once when loaded, which needs every variable it names.
+  for (const fl::Variable* variable : engine->variables())
+    for (fl::Term* term : variable->terms())
+      if (auto* function = dynamic_cast<fl::Function*>(term)) {
+        try {
+          function->load();
+        } catch (const std::exception& e) {
+          fail("fuzzylite rejected the formula of term '" + function->getName() + "' (" +
+               function->getFormula() + "): " + e.what());
+        }
+      }
   for (const RuleBlock& block : model.rule_blocks) {
     auto* rule_block = new fl::RuleBlock(block.name);
     engine->addRuleBlock(rule_block);
@@ -479,7 +555,7 @@ EngineModel model_from_fuzzylite(const fl::Engine& engine) {
     variable.minimum = in->getMinimum();
     variable.maximum = in->getMaximum();
     variable.lock_range = in->isLockValueInRange();
-    variable.terms = terms_from_fl(*in);
+    variable.terms = terms_from_fl(*in, &engine);
     model.inputs.push_back(std::move(variable));
   }
   for (const fl::OutputVariable* out : engine.outputVariables()) {
@@ -492,7 +568,7 @@ EngineModel model_from_fuzzylite(const fl::Engine& engine) {
     variable.minimum = out->getMinimum();
     variable.maximum = out->getMaximum();
     variable.lock_range = out->isLockValueInRange();
-    variable.terms = terms_from_fl(*out);
+    variable.terms = terms_from_fl(*out, &engine);
     variable.aggregation = norm_from_fl(out->getAggregation(), snorm_names(), where);
     variable.defuzzifier = defuzzifier_from_fl(out->getDefuzzifier(), where);
     variable.default_value = out->getDefaultValue();
@@ -515,7 +591,7 @@ EngineModel model_from_fuzzylite(const fl::Engine& engine) {
       rule.text = r->getText();
       rule.weight = r->getWeight();
       rule.enabled = r->isEnabled();
-      antecedent_from_fl(r->getAntecedent()->getExpression(), inputs, rule);
+      antecedent_from_fl(r->getAntecedent()->getExpression(), inputs, outputs, rule);
       for (const fl::Proposition* p : r->getConsequent()->conclusions())
         rule.consequents.push_back(proposition_from_fl(*p, outputs, rule.text));
       block.rules.push_back(std::move(rule));

@@ -42,8 +42,9 @@ FuzzyliteEngine fuzzylite_from_fll(std::string_view fll_text, std::string_view s
 FuzzyliteEngine fuzzylite_from_model(const EngineModel& model);
 
 // The model of an fl::Engine: every variable, term, operator and rule, names resolved to
-// indices. Throws FuzzyliteError for what the model cannot express (a Function term, a rule
-// that is not loaded, an output variable in an antecedent, a custom weighted defuzzifier).
+// indices (a Function term's program from fuzzylite's own parse tree; an output variable in
+// an antecedent as a VariableKind::Output proposition). Throws FuzzyliteError for what the
+// model cannot express (a rule that is not loaded, a custom term, hedge or defuzzifier).
 EngineModel model_from_fuzzylite(const fl::Engine& engine);
 
 // A rule of `model` in fuzzylite's rule language (every `and`/`or` parenthesized, no

@@ -215,6 +215,8 @@ Interval membership(const TermShape& shape, Interval x, std::span<const Interval
     Interval operator()(const ZShape& t) const {
       return by_pieces(f, x, {t.start, 0.5 * (t.start + t.end), t.end}, tol);
     }
+    // A formula can be anything (and read other variables): nothing is known about it.
+    Interval operator()(const Function&) const { return Interval::everything(); }
   };
   return std::visit(Visitor{x, inputs, at}, shape);
 }

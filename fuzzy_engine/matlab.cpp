@@ -14,6 +14,7 @@
 #include "fuzzy_engine/detail/matlab.hpp"
 #include "fuzzy_engine/detail/term_membership.hpp"
 #include "fuzzy_engine/engine.hpp"
+#include "fuzzy_engine/function.hpp"
 #include "fuzzy_engine/membership.hpp"
 #include "fuzzy_engine/names.hpp"
 #include "fuzzy_engine/operators.hpp"
@@ -296,6 +297,8 @@ double matlab_membership(const TermShape& shape, double x, double x_step) noexce
           if (t.coefficients.empty()) return 0.0;
           const double a = t.coefficients.size() == 1 ? 0.0 : t.coefficients.front();
           return a * x + t.coefficients.back();
+        } else if constexpr (std::is_same_v<T, Function>) {
+          return evaluate_function(t.program, x, {}, {});  // refused by compile_matlab; for completeness
         } else {
           return membership_of(t, x);  // not a .fis type: fuzzylite's definition
         }
@@ -355,6 +358,20 @@ void compile_matlab(CompiledEngine& e, MatlabData& data) {
       fail("rule block '" + block.name + "': MATLAB/Octave semantics has no activation method " +
            std::string(name_of(block.activation->kind)) + " (only General)");
   }
+  const auto refuse_functions = [](const auto& variable) {
+    for (const Term& term : variable.terms)
+      if (std::holds_alternative<Function>(term.shape))
+        fail("variable '" + variable.name + "', term '" + term.name +
+             "': MATLAB/Octave semantics has no Function term (a .fis file cannot hold one)");
+  };
+  for (const InputVariable& in : model.inputs) refuse_functions(in);
+  for (const OutputVariable& out : model.outputs) refuse_functions(out);
+  for (const RuleBlock& block : model.rule_blocks)
+    for (const Rule& rule : block.rules)
+      for (const Proposition& p : rule.propositions)
+        if (p.kind == VariableKind::Output)
+          fail("rule '" + rule.text +
+               "': MATLAB/Octave semantics has no chained inference (an output variable in an antecedent)");
   for (const InputVariable& in : model.inputs)
     for (const Term& term : in.terms)
       if (std::holds_alternative<Constant>(term.shape) || std::holds_alternative<Linear>(term.shape))

@@ -4,22 +4,30 @@
 #include <variant>
 
 #include "fuzzy_engine/fl_compare.hpp"
+#include "fuzzy_engine/function.hpp"
 
 #include "fuzzy_engine/detail/term_membership.hpp"
 
 namespace fuzzynav::fuzzy {
 
-double membership(const TermShape& shape, double x, std::span<const double> inputs) noexcept {
+double membership(const TermShape& shape, double x, std::span<const double> inputs,
+                  std::span<const double> outputs) noexcept {
   return std::visit(
       [&](const auto& term) -> double {
         using T = std::decay_t<decltype(term)>;
         if constexpr (std::is_same_v<T, Linear>) {
           return detail::membership_of(term, inputs);
+        } else if constexpr (std::is_same_v<T, Function>) {
+          return evaluate_function(term.program, x, inputs, outputs);
         } else {
           return detail::membership_of(term, x);
         }
       },
       shape);
+}
+
+double membership(const TermShape& shape, double x, std::span<const double> inputs) noexcept {
+  return membership(shape, x, inputs, {});
 }
 
 bool is_monotonic(const TermShape& shape) noexcept {
@@ -33,7 +41,7 @@ bool is_monotonic(const TermShape& shape) noexcept {
 // They ignore the term's height and are not always inverses of the membership function:
 // docs/engine.md lists the surprises.
 double tsukamoto(const TermShape& shape, double degree, double minimum, double maximum,
-                 std::span<const double> inputs) noexcept {
+                 std::span<const double> inputs, std::span<const double> outputs) noexcept {
   const double w = degree;
   if (const auto* ramp = std::get_if<Ramp>(&shape)) return (ramp->end - ramp->start) * w + ramp->start;
   if (const auto* sigmoid = std::get_if<Sigmoid>(&shape)) {
@@ -59,7 +67,7 @@ double tsukamoto(const TermShape& shape, double degree, double minimum, double m
     const double i = concave->inflection, e = concave->end;
     return (i - e) / membership(shape, w) + 2.0 * e - i;
   }
-  return membership(shape, w, inputs);
+  return membership(shape, w, inputs, outputs);  // fuzzylite's Term::tsukamoto: membership(w)
 }
 
 }  // namespace fuzzynav::fuzzy

@@ -18,7 +18,7 @@
 namespace fuzzynav::fuzzy {
 
 // ---------------------------------------------------------------------------------------------
-// Terms: one small value struct per fuzzylite 6 term type (Function is not supported).
+// Terms: one small value struct per fuzzylite 6 term type.
 // Parameter names and order are fuzzylite's; `height` scales the membership (FLL's optional
 // trailing parameter, default 1).
 
@@ -86,9 +86,83 @@ struct ZShape {
   double start, end, height = 1.0;
 };
 
+// Function: fuzzylite's formula term (`term: f Function x^2 + 2 * other`). The formula is an
+// expression over `x` (the point at which the membership is taken), the engine's input and
+// output variables by name, numbers, fuzzylite's operators and functions. `program` is the
+// formula compiled (by dsl/, or from fuzzylite's parse tree) into postfix steps with every name
+// resolved to an index, so that it is evaluated without allocating and can be printed back as
+// an expression in another language (fuzzy_engine/function.hpp: evaluation, names, C). An input
+// variable reads its value (after lock-range); an output variable its last value, as fuzzylite's
+// OutputVariable::getValue() at that moment (docs/engine.md). No height (as in fuzzylite).
+enum class FunctionOp : std::uint8_t {
+  // operands (push one value)
+  Number,  // `value`
+  X,       // the membership's argument
+  Input,   // input variable `index`
+  Output,  // output variable `index`
+  // unary operators: `~` (negation) and `!` (logical not: 0 if the operand is 1, else 1)
+  Negate,
+  Not,
+  // binary operators, by fuzzylite's precedence: ^ (right-associative); * / %; + -; and; or
+  Power,
+  Multiply,
+  Divide,
+  Modulo,
+  Add,
+  Subtract,
+  And,
+  Or,
+  // functions of one argument
+  Acos,
+  Asin,
+  Atan,
+  Ceil,
+  Cos,
+  Cosh,
+  Exp,
+  Abs,
+  Fabs,
+  Floor,
+  Log,
+  Log10,
+  Round,
+  Sin,
+  Sinh,
+  Sqrt,
+  Tan,
+  Tanh,
+  Log1p,
+  Acosh,
+  Asinh,
+  Atanh,
+  // functions of two arguments
+  Gt,
+  Ge,
+  Eq,
+  Neq,
+  Le,
+  Lt,
+  Min,
+  Max,
+  Pow,
+  Atan2,
+  Fmod,
+};
+
+struct FunctionStep {
+  FunctionOp op = FunctionOp::Number;
+  std::int32_t index = 0;  // Input, Output: the variable's index
+  double value = 0.0;      // Number
+};
+
+struct Function {
+  std::string formula;                // as written (the writers keep it)
+  std::vector<FunctionStep> program;  // postfix: operands before their operator
+};
+
 using TermShape = std::variant<Bell, Binary, Concave, Constant, Cosine, Discrete, Gaussian, GaussianProduct,
                                Linear, PiShape, Ramp, Rectangle, Sigmoid, SigmoidDifference, SigmoidProduct,
-                               Spike, SShape, Trapezoid, Triangle, ZShape>;
+                               Spike, SShape, Trapezoid, Triangle, ZShape, Function>;
 
 struct Term {
   std::string name;
@@ -186,10 +260,19 @@ struct OutputVariable {
 
 inline constexpr std::int32_t kNoTerm = -1;  // `x is any`: a proposition with no term
 
+// Which variables a proposition's index refers to. Consequents conclude outputs; antecedents
+// test inputs and, in fuzzylite's chained inference, outputs too: `if power is HIGH then ...`
+// reads the degree to which the rules evaluated so far have activated HIGH of `power`
+// (docs/engine.md, "Chained inference").
+enum class VariableKind : std::uint8_t { Input, Output };
+
 struct Proposition {
-  std::int32_t variable = 0;  // index into EngineModel::inputs (antecedent) or ::outputs (consequent)
+  std::int32_t variable = 0;  // index into EngineModel::inputs or ::outputs (see `kind`)
   std::int32_t term = 0;      // index into that variable's terms, or kNoTerm
   std::vector<Hedge> hedges;  // as written, left to right
+  // Antecedents: Input (the default) or Output. Consequents are always over outputs and keep
+  // the default (it is not read there).
+  VariableKind kind = VariableKind::Input;
 };
 
 struct AntecedentNode {
@@ -200,7 +283,7 @@ struct AntecedentNode {
 
 struct Rule {
   std::string text;                        // the rule as written (for traces and messages)
-  std::vector<Proposition> propositions;   // antecedent propositions, over input variables
+  std::vector<Proposition> propositions;   // antecedent propositions (inputs, or outputs: `kind`)
   std::vector<AntecedentNode> antecedent;  // postfix program over `propositions`
   std::vector<Proposition> consequents;    // over output variables; joined by `and`
   double weight = 1.0;

@@ -77,7 +77,8 @@ constexpr std::array<std::string_view, std::variant_size_v<TermShape>> kTermType
     "Sigmoid"sv,        "SigmoidDifference"sv,
     "SigmoidProduct"sv, "Spike"sv,
     "SShape"sv,         "Trapezoid"sv,
-    "Triangle"sv,       "ZShape"sv};
+    "Triangle"sv,       "ZShape"sv,
+    "Function"sv};
 
 template <typename Enum, std::size_t N>
 std::string_view lookup(const std::array<std::pair<std::string_view, Enum>, N>& table, Enum value) {

@@ -9,6 +9,7 @@
 #include <span>
 #include <string_view>
 
+#include "dsl/detail/formula_compile.hpp"
 #include "dsl/detail/membership.hpp"
 #include "dsl/detail/numbers.hpp"
 #include "dsl/detail/rule_compile.hpp"
@@ -27,7 +28,7 @@ struct TermType {
   std::array<std::string_view, 4> parameters;
   std::size_t count;
 };
-constexpr std::array<TermType, 20> kTermTypes{{
+constexpr std::array<TermType, 21> kTermTypes{{
     {"Bell", {"center", "width", "slope"}, 3},
     {"Binary", {"start", "direction"}, 2},
     {"Concave", {"inflection", "end"}, 2},
@@ -48,6 +49,7 @@ constexpr std::array<TermType, 20> kTermTypes{{
     {"Trapezoid", {"vertex_a", "vertex_b", "vertex_c", "vertex_d"}, 4},
     {"Triangle", {"vertex_a", "vertex_b", "vertex_c"}, 3},
     {"ZShape", {"start", "end"}, 2},
+    {"Function", {}, 0},
 }};
 static_assert(kTermTypes.size() == std::variant_size_v<TermShape>);
 
@@ -264,9 +266,15 @@ class Compiler {
       const auto low = finite_number(v.range->first, "range minimum");
       const auto high = finite_number(v.range->second, "range maximum");
       if (low && high) {
-        if (*low >= *high)
+        if (*low > *high)
           d_.error(v.range->first.where, "range minimum " + v.range->first.value +
                                              " must be less than the maximum " + v.range->second.value);
+        else if (*low == *high)
+          d_.warning(v.range->first.where,
+                     "range " + v.range->first.value + " " + v.range->second.value +
+                         " is a single point (fuzzylite accepts it, e.g. the Takagi-Sugeno outputs of "
+                         "converted MATLAB files): an integral defuzzifier's samples all fall on it and "
+                         "lock-range pins the value there");
         else
           place.range_valid = true;
         minimum = *low;
@@ -358,18 +366,13 @@ class Compiler {
     if (t.reported) return std::nullopt;
     if (type == kTermTypes.size()) {
       if (t.type.value.empty()) return std::nullopt;  // reported by the reader
-      if (t.type.value == "Function")
-        d_.error(t.type.where,
-                 "term type Function is not supported (fuzzynav evaluates its own term types; "
-                 "use one of " +
-                     join(type_names, ", ") + ")");
-      else
-        d_.error(t.type.where, "unknown term type " + quote_token(t.type.value) +
-                                   did_you_mean(t.type.value, {type_names.begin(), type_names.end()}));
+      d_.error(t.type.where, "unknown term type " + quote_token(t.type.value) +
+                                 did_you_mean(t.type.value, {type_names.begin(), type_names.end()}));
       return std::nullopt;
     }
     const TermType& info = kTermTypes[type];
     const std::string type_name(info.name);
+    if (type_name == "Function") return function_term(t, term);
 
     // Numbers first: every parameter must be a finite number.
     std::vector<double> values;
@@ -440,6 +443,48 @@ class Compiler {
     if (values.size() == info.count + 1) height = values.back();
     (void)variable;
     return make_shape(type, values, height);
+  }
+
+  // A Function term: its formula, over `x` and the variables declared before this one (as
+  // fuzzylite loads it where it reads it).
+  std::optional<TermShape> function_term(const TermSpec& t, const std::string& term) {
+    if (t.height) {
+      d_.error(t.height->where, term + ": Function takes no height");
+      return std::nullopt;
+    }
+    if (!t.formula) {
+      if (!t.parameters.empty())
+        d_.error(t.parameters.front().where, term + ": a Function term's formula could not be read");
+      else
+        d_.error(t.type.where,
+                 term + ": Function takes a formula, e.g. 'term: " + t.name.value + " Function x^2 + 1'");
+      return std::nullopt;
+    }
+    const EmbeddedText& formula = *t.formula;
+    CompiledFormula compiled = compile_formula(formula.text, model_, late_hint());
+    for (const RuleMessage& m : compiled.messages) {
+      const Where at{formula.source_offset(m.offset), formula.where.json_path};
+      if (m.severity == Severity::Error)
+        d_.error(at, term + ": " + m.message);
+      else
+        d_.warning(at, term + ": " + m.message);
+    }
+    if (!compiled.function) return std::nullopt;
+    return std::move(*compiled.function);
+  }
+
+  // `rules`: for a rule (else for a formula).
+  LateNameHint late_hint(bool rules = false) {
+    return [this, rules](std::string_view name) -> std::string {
+      const auto it = declarations_.find(std::string(name));
+      if (it == declarations_.end()) return {};
+      if (seen_variables_.count(std::string(name))) return {};
+      return " (it is declared later, at " + place_of(it->second, d_.source()) +
+             (rules ? ": fuzzylite reads a rule where it stands, so declare variables before the rule blocks "
+                      "that use them)"
+                    : ": fuzzylite loads a formula where it stands, so declare the variables it reads before "
+                      "it)");
+    };
   }
 
   // ---- operators --------------------------------------------------------------------------------
@@ -622,14 +667,7 @@ class Compiler {
     use.operator_error = (b.conjunction && !block.conjunction && b.conjunction->value != "none") ||
                          (b.disjunction && !block.disjunction && b.disjunction->value != "none") ||
                          (b.implication && !block.implication && b.implication->value != "none");
-    const LateNameHint hint = [this](std::string_view name) -> std::string {
-      const auto it = declarations_.find(std::string(name));
-      if (it == declarations_.end()) return {};
-      if (seen_variables_.count(std::string(name))) return {};
-      return " (it is declared later, at " + place_of(it->second, d_.source()) +
-             ": fuzzylite reads a rule where it stands, so declare variables before the rule blocks that use "
-             "them)";
-    };
+    const LateNameHint hint = late_hint(/*rules=*/true);
     for (const RuleSpec& r : b.rules) {
       CompiledRule compiled = compile_rule(r.text, model_, hint);
       for (const RuleMessage& m : compiled.messages) {
@@ -756,7 +794,8 @@ class Compiler {
       for (std::size_t t = 0; t < variable.terms.size(); ++t) {
         const fuzzy::Term& term = variable.terms[t];
         if (std::holds_alternative<fuzzy::Linear>(term.shape) ||
-            std::holds_alternative<fuzzy::Constant>(term.shape))
+            std::holds_alternative<fuzzy::Constant>(term.shape) ||
+            std::holds_alternative<fuzzy::Function>(term.shape))
           continue;
         if (const std::string why = degenerate_scale(term.shape); !why.empty()) {
           d_.warning(place.terms[t].where,
@@ -788,7 +827,10 @@ class Compiler {
       for (const auto& rule : block.rules) {
         for (const auto& p : rule.propositions)
           if (p.term != fuzzy::kNoTerm)
-            used_inputs[static_cast<std::size_t>(p.variable)][static_cast<std::size_t>(p.term)] = true;
+            (p.kind == fuzzy::VariableKind::Output
+                 ? used_outputs
+                 : used_inputs)[static_cast<std::size_t>(p.variable)][static_cast<std::size_t>(p.term)] =
+                true;
         for (const auto& c : rule.consequents)
           used_outputs[static_cast<std::size_t>(c.variable)][static_cast<std::size_t>(c.term)] = true;
       }

@@ -41,6 +41,15 @@ using context_type =
     x3::context<x3::error_handler_tag, std::reference_wrapper<ErrorHandler>, phrase_context_type>;
 }  // namespace rule_parser
 
+namespace formula_parser {
+// Between the words of a formula: any white space (JSON strings may hold line breaks).
+inline const auto skipper = ascii_space;
+using skipper_type = std::remove_cv_t<decltype(skipper)>;
+using phrase_context_type = x3::phrase_parse_context<skipper_type>::type;
+using context_type =
+    x3::context<x3::error_handler_tag, std::reference_wrapper<ErrorHandler>, phrase_context_type>;
+}  // namespace formula_parser
+
 namespace fis_parser {
 // Between tokens of a .fis line: blanks and a stray CR (comments are whole lines).
 inline const auto skipper = ascii_blank | x3::lit('\r');

@@ -25,6 +25,15 @@ const std::vector<FisMembership>& table() {
       {"pimf", "PiShape", {0, 1, 2, 3}, "a b c d"},
       {"constant", "Constant", {0}, "c"},
       {"linear", "Linear", {}, "a1 ... an c"},
+      // fuzzylite's names (FisImporter), in fuzzylite's parameter order.
+      {"binarymf", "Binary", {0, 1}, "start direction", true},
+      {"concavemf", "Concave", {0, 1}, "inflection end", true},
+      {"cosinemf", "Cosine", {0, 1}, "center width", true},
+      {"discretemf", "Discrete", {}, "x1 y1 x2 y2 ...", true},
+      {"rampmf", "Ramp", {0, 1}, "start end", true},
+      {"rectmf", "Rectangle", {0, 1}, "start end", true},
+      {"spikemf", "Spike", {0, 1}, "center width", true},
+      {"function", "Function", {}, "formula", true},
   };
   return memberships;
 }
@@ -85,12 +94,29 @@ const FisMembership* fis_membership(std::string_view fis_name) {
 }
 const FisMembership* fis_membership_for(std::string_view fll_type) {
   for (const FisMembership& m : table())
-    if (m.fll == fll_type) return &m;
+    if (m.fll == fll_type && !m.fuzzylite_only) return &m;
   return nullptr;
 }
 
-std::optional<std::string_view> fis_tnorm(std::string_view name) { return lookup(kTNorms, name); }
-std::optional<std::string_view> fis_snorm(std::string_view name) { return lookup(kSNorms, name); }
+using namespace std::string_view_literals;
+
+// fuzzylite's FisImporter also reads these (never written: MATLAB and Octave lack them).
+constexpr std::array<std::pair<std::string_view, std::string_view>, 1> kFuzzyliteTNorms{{
+    {"nilpotent_minimum"sv, "NilpotentMinimum"sv},
+}};
+constexpr std::array<std::pair<std::string_view, std::string_view>, 2> kFuzzyliteSNorms{{
+    {"normalized_sum"sv, "NormalizedSum"sv},
+    {"nilpotent_maximum"sv, "NilpotentMaximum"sv},
+}};
+
+std::optional<std::string_view> fis_tnorm(std::string_view name) {
+  if (auto mapped = lookup(kTNorms, name)) return mapped;
+  return lookup(kFuzzyliteTNorms, name);
+}
+std::optional<std::string_view> fis_snorm(std::string_view name) {
+  if (auto mapped = lookup(kSNorms, name)) return mapped;
+  return lookup(kFuzzyliteSNorms, name);
+}
 std::optional<std::string_view> fis_defuzzifier(std::string_view name) { return lookup(kDefuzzifiers, name); }
 std::vector<std::string_view> fis_tnorm_names() {
   std::vector<std::string_view> names;

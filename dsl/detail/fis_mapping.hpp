@@ -21,6 +21,10 @@ struct FisMembership {
   std::string_view fll;            // "Gaussian"
   std::vector<std::size_t> order;  // order[k]: the .fis parameter that is FLL parameter k
   std::string_view signature;      // "sigma c"
+  // fuzzylite's own extensions (its FisExporter writes them: binarymf, concavemf, cosinemf,
+  // discretemf, rampmf, rectmf, spikemf, function): read, never written (MATLAB and Octave
+  // do not know them).
+  bool fuzzylite_only = false;
 };
 
 std::span<const FisMembership> fis_memberships();

@@ -87,9 +87,11 @@ class FisReader {
     if (!imp_method.missing) block.implication = method(imp_method, "ImpMethod", true);
     if (inputs && outputs) rule_lines(*inputs, *outputs, block, spec);
     if (rules && rules_seen_ != *rules)
-      d_.error(at(*find(*system_, "NumRules")->line), "NumRules=" + std::to_string(*rules) +
-                                                          " but [Rules] has " + std::to_string(rules_seen_) +
-                                                          " rule" + (rules_seen_ == 1 ? "" : "s"));
+      d_.warning(at(*find(*system_, "NumRules")->line),
+                 "NumRules=" + std::to_string(*rules) + " but [Rules] has " + std::to_string(rules_seen_) +
+                     " rule" + (rules_seen_ == 1 ? "" : "s") + ": all " + std::to_string(rules_seen_) +
+                     " are read, as MATLAB reads the [Rules] section (Octave's readfis would read " +
+                     std::to_string(std::min(*rules, rules_seen_)) + ")");
     spec.sections.emplace_back(std::move(block));
     spec.variables_reported = !inputs || !outputs;
     return spec;
@@ -284,23 +286,36 @@ class FisReader {
     } else {
       missing(section, "Range");
     }
+    fuzzylite_keys(section, output, v);
+    const std::vector<std::string> known =
+        output ? std::vector<std::string>{"Name",    "Range",   "NumMFs",       "MF1",
+                                          "Enabled", "Default", "LockPrevious", "LockRange"}
+               : std::vector<std::string>{"Name", "Range", "NumMFs", "MF1", "Enabled"};
     for (const auto& [key, located] : section.keys)
-      if (key != "Name" && key != "Range" && key != "NumMFs")
-        d_.error(at(*located.line), "unknown key '" + key + "' in [" + section.name + "]" +
-                                        suggest(key, {"Name", "Range", "NumMFs", "MF1"}));
+      if (std::find(known.begin(), known.end(), key) == known.end())
+        d_.error(at(*located.line),
+                 "unknown key '" + key + "' in [" + section.name + "]" + suggest(key, known));
+    // The MF lines win over NumMFs (as MATLAB reads them); they must be numbered 1, 2, ... n.
     const auto declared = count(section, "NumMFs");
-    if (declared) {
-      for (const auto& [number, located] : section.memberships)
-        if (number > *declared)
-          d_.error(at(*located.line),
-                   "MF" + std::to_string(number) + " beyond NumMFs=" + std::to_string(*declared));
-      for (long long m = 1; m <= *declared; ++m)
-        if (!section.memberships.count(m) && !broken(section))
-          d_.error(at(*find(section, "NumMFs")->line),
-                   "NumMFs=" + std::to_string(*declared) + " but MF" + std::to_string(m) + " is missing");
-    }
+    const auto present = static_cast<long long>(section.memberships.size());
+    bool contiguous = true;
+    for (long long m = 1; m <= present; ++m)
+      if (!section.memberships.count(m) && !broken(section)) {
+        const auto& [last, last_entry] = *section.memberships.rbegin();
+        d_.error(at(*last_entry.line), "MF" + std::to_string(m) +
+                                           " is missing (the membership functions are "
+                                           "numbered MF1, MF2, ... without gaps; found MF" +
+                                           std::to_string(last) + ")");
+        contiguous = false;
+        break;
+      }
+    const bool syntax_error = broken(section);  // an MF line did not parse: reported, counts unknown
+    if (declared && contiguous && !syntax_error && *declared != present)
+      d_.warning(at(*find(section, "NumMFs")->line),
+                 "NumMFs=" + std::to_string(*declared) + " but [" + section.name + "] has " +
+                     std::to_string(present) + " membership function" + (present == 1 ? "" : "s") + ": the " +
+                     std::to_string(present) + " MF lines are read, as MATLAB reads them");
     for (const auto& [number, located] : section.memberships) {
-      if (declared && number > *declared) continue;
       const auto* mf = boost::get<fis_ast::Membership>(&located.value->get());
       if (!mf) {
         d_.error(at(*located.line), "MF" + std::to_string(number) + " must be 'name':'type',[parameters]");
@@ -308,8 +323,45 @@ class FisReader {
       }
       v.terms.push_back(term(*mf, output, sugeno, static_cast<int>(number)));
     }
-    mf_counts_[output].push_back(declared.value_or(0));
+    mf_counts_[output].push_back(syntax_error ? declared.value_or(present) : present);
     return v;
+  }
+
+  // Keys fuzzylite's FisExporter writes (and its FisImporter reads): Enabled in every variable;
+  // Default, LockPrevious and LockRange in outputs, each a number (1 is true, as fuzzylite
+  // reads them: Op::isEq(value, 1)).
+  void fuzzylite_keys(const SectionData& section, bool output, VariableSpec& v) {
+    const auto flag = [&](const std::string& key) -> std::optional<Located<bool>> {
+      const Entry* entry = find(section, key);
+      if (!entry) return std::nullopt;
+      const auto* raw = boost::get<fis_ast::Raw>(&entry->value->get());
+      const ParsedNumber n = raw ? parse_number(raw->text) : ParsedNumber{};
+      if (!raw || n.error != NumberError::None) {
+        d_.error(at(*entry->line),
+                 key + " must be a number (1 for true, 0 for false), as fuzzylite writes it");
+        return std::nullopt;
+      }
+      return Located<bool>{std::fabs(n.value - 1.0) < 1e-6, at(*entry->line)};
+    };
+    v.enabled = flag("Enabled");
+    if (!output) return;
+    v.lock_range = flag("LockRange");
+    v.lock_previous = flag("LockPrevious");
+    if (v.lock_previous && v.lock_previous->value)
+      d_.warning(v.lock_previous->where,
+                 "LockPrevious (written by fuzzylite) is kept in the model, but MATLAB/Octave semantics "
+                 "have no previous value: evalfis gives NaN when no rule fires");
+    if (const Entry* entry = find(section, "Default")) {
+      const auto* raw = boost::get<fis_ast::Raw>(&entry->value->get());
+      if (!raw) {
+        d_.error(at(*entry->line), "Default must be a number or nan, as fuzzylite writes it");
+      } else {
+        v.default_value = LocatedText{raw->text, at(*entry->line)};
+        d_.warning(at(*entry->line),
+                   "Default (written by fuzzylite) is kept in the model, but MATLAB/Octave semantics have no "
+                   "default value: evalfis gives NaN when no rule fires");
+      }
+    }
   }
 
   TermSpec term(const fis_ast::Membership& mf, bool output, bool sugeno, int mf_number) {
@@ -337,18 +389,40 @@ class FisReader {
     }
     t.type = {std::string(type->fll), at(mf.type)};
     const auto& items = mf.parameters.items;
-    if (type->fis == "linear") {
-      // MATLAB's linear: one coefficient per input, then the constant (fuzzylite's order too).
+    if (type->fis == "function") {
+      // fuzzylite's FisExporter writes a Function term as 'function',[FORMULA].
+      d_.error(at(mf.type),
+               "'function' (a fuzzylite Function term) cannot be evaluated with MATLAB/Octave "
+               "semantics, which a .fis model has; convert the fuzzylite engine to FLL instead");
+      t.reported = true;
+      return t;
+    }
+    if (type->fis == "linear" || type->fis == "discretemf") {
+      // MATLAB's linear: one coefficient per input, then the constant (fuzzylite's order too);
+      // fuzzylite's discretemf: x y pairs.
       for (const auto& item : items) t.parameters.push_back(number(item));
       return t;
     }
-    if (items.size() != type->order.size()) {
-      d_.error(items.size() > type->order.size() ? at(items[type->order.size()]) : at(mf.parameters.open),
-               "'" + std::string(type->fis) + "' takes " + std::to_string(type->order.size()) +
-                   " parameters (" + std::string(type->signature) + "), found " +
-                   std::to_string(items.size()));
+    if (items.size() < type->order.size()) {
+      d_.error(at(mf.parameters.open), "'" + std::string(type->fis) + "' takes " +
+                                           std::to_string(type->order.size()) + " parameters (" +
+                                           std::string(type->signature) + "), found " +
+                                           std::to_string(items.size()));
       t.reported = true;
       return t;
+    }
+    if (items.size() > type->order.size()) {
+      // Old MATLAB files pad every parameter list to the longest one with zeros
+      // ('trimf',[0 5 10 0]); MATLAB's MF functions read only the parameters they take.
+      std::string extra;
+      for (std::size_t i = type->order.size(); i < items.size(); ++i)
+        extra += (extra.empty() ? "" : " ") + items[i].text;
+      d_.warning(at(items[type->order.size()]),
+                 "'" + std::string(type->fis) + "' takes " + std::to_string(type->order.size()) +
+                     " parameters (" + std::string(type->signature) + "): the extra " + extra +
+                     (items.size() - type->order.size() == 1 ? " is ignored, as MATLAB ignores it"
+                                                             : " are ignored, as MATLAB ignores them") +
+                     " (old MATLAB files pad parameter lists with zeros)");
     }
     for (std::size_t fll_index : type->order) t.parameters.push_back(number(items[fll_index]));
     return t;
@@ -369,6 +443,9 @@ class FisReader {
   }
 
   LocatedText method(const Quoted& name, const std::string& key, bool tnorm) {
+    // An empty method (fuzzylite's FisExporter writes AndMethod='' for a rule block without a
+    // conjunction): no operator, as fuzzylite's FisImporter reads it.
+    if (name.text.empty()) return {"none", name.where};
     const auto mapped = tnorm ? fis_tnorm(name.text) : fis_snorm(name.text);
     if (!mapped) {
       std::vector<std::string> names;
@@ -383,6 +460,10 @@ class FisReader {
   }
 
   void defuzzifier(const Quoted& name, bool sugeno, VariableSpec& v) {
+    if (name.text.empty()) {  // DefuzzMethod='' (fuzzylite): no defuzzifier
+      v.defuzzifier_none = true;
+      return;
+    }
     const auto mapped = fis_defuzzifier(name.text);
     const bool weighted = name.text == "wtaver" || name.text == "wtsum";
     if (!mapped || weighted != sugeno) {
@@ -434,15 +515,31 @@ class FisReader {
           ok = false;
           return;
         }
-        if (n.value != std::trunc(n.value)) {
-          d_.error(at(token), "fractional index " + token.text +
-                                  ": Octave's hedges (1.2 = very, ...) are not "
-                                  "supported; write whole indices");
-          ok = false;
-          return;
+        // Octave's hedges: the fraction of an index (get_mf_index_and_hedge.m: the power is
+        // round(100 * fraction) / 10), the sign NOT.
+        const double magnitude = std::abs(n.value);
+        std::string hedges;
+        if (magnitude != std::trunc(magnitude) && magnitude < 1e9) {
+          const auto hedge = octave_hedge(magnitude - std::trunc(magnitude));
+          if (!hedge) {
+            d_.error(at(token), "index " + token.text + ": Octave's custom hedge (the power " +
+                                    format_power(magnitude - std::trunc(magnitude)) +
+                                    ") has no hedge to stand for it; the toolkit's hedges are .05 "
+                                    "(somewhat), .2 (very), .3 (extremely) and .4 (very very)");
+            ok = false;
+            return;
+          }
+          if (std::trunc(magnitude) == 0)
+            d_.warning(at(token), "index " + token.text +
+                                      " has no membership function (its whole part is 0: don't care); Octave "
+                                      "ignores its hedge, and so does this reader");
+          else if (hedge->empty())
+            d_.warning(at(token),
+                       "index " + token.text + ": the hedge .1 is the power 1 (no change), read as no hedge");
+          hedges = *hedge;
         }
         // Out of range before the cast: a double beyond long long's range makes it undefined.
-        if (std::abs(n.value) > static_cast<double>(mf_count)) {
+        if (std::trunc(magnitude) > static_cast<double>(mf_count)) {
           if (v.terms.size() == mf_count)
             d_.error(at(token), "index " + token.text + " of '" + v.name.value +
                                     "' is out of range (it has " + std::to_string(mf_count) +
@@ -462,7 +559,7 @@ class FisReader {
           ok = false;
           return;
         }
-        into.push_back(v.name.value + " is " + (index < 0 ? "not " : "") +
+        into.push_back(v.name.value + " is " + (index < 0 ? "not " : "") + hedges +
                        v.terms[static_cast<std::size_t>(std::llabs(index)) - 1].name.value);
       };
       for (std::size_t i = 0; i < in.size(); ++i)
@@ -501,6 +598,44 @@ class FisReader {
       for (std::size_t k = weight_at; k <= rule.text.size(); ++k) rule.offsets[k] = at(line->weight).offset;
       block.rules.push_back(std::move(rule));
     }
+  }
+
+  // The hedges (as rule-language words, each followed by a blank) of an Octave index's
+  // fraction: the toolkit raises the membership to the power round(100 * fraction) / 10. The
+  // built-in ones (showrule.m) and the powers their combinations make exactly; nullopt for
+  // another power.
+  static std::optional<std::string> octave_hedge(double fraction) {
+    const long hundredths = std::lround(100.0 * fraction);
+    switch (hundredths) {
+      case 0:
+      case 10:  // the power 1
+        return std::string();
+      case 5:
+        return std::string("somewhat ");
+      case 20:
+        return std::string("very ");
+      case 30:
+        return std::string("extremely ");
+      case 40:
+        return std::string("very very ");
+      case 15:  // (mu^3)^0.5
+        return std::string("somewhat extremely ");
+      case 45:  // ((mu^3)^3)^0.5
+        return std::string("somewhat extremely extremely ");
+      case 60:
+        return std::string("very extremely ");
+      case 80:
+        return std::string("very very very ");
+      case 90:
+        return std::string("extremely extremely ");
+      default:
+        return std::nullopt;
+    }
+  }
+  static std::string format_power(double fraction) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.1f", static_cast<double>(std::lround(100.0 * fraction)) / 10.0);
+    return buffer;
   }
 
   // ---- helpers ----------------------------------------------------------------------------------

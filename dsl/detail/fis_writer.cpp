@@ -202,6 +202,13 @@ class FisWriter {
       bool ok = true;
       std::vector<bool> seen(model_.inputs.size(), false);
       for (const fuzzy::Proposition& p : rule.propositions) {
+        if (p.kind == fuzzy::VariableKind::Output) {
+          lossy("rule '" + shown + "' tests output variable '" +
+                model_.outputs[static_cast<std::size_t>(p.variable)].name +
+                "' (fuzzylite's chained inference; a .fis rule tests inputs only)");
+          ok = false;
+          break;
+        }
         const auto v = static_cast<std::size_t>(p.variable);
         if (seen[v]) {
           lossy("rule '" + shown + "' tests '" + model_.inputs[v].name +

@@ -188,6 +188,16 @@ class Reader {
     } else {
       term.type = token(node.values[0]);
       for (std::size_t i = 1; i < node.values.size(); ++i) term.parameters.push_back(token(node.values[i]));
+      if (term.type.value == "Function" && node.values.size() > 1) {
+        // The formula is the rest of the line (fuzzylite joins the words with single blanks;
+        // blanks mean nothing in a formula, so the source text is kept as written).
+        const std::size_t begin = positions_.begin_of(node.values[1]);
+        const std::size_t end = positions_.end_of(node.values.back());
+        EmbeddedText formula;
+        formula.where = {begin, {}};
+        formula.text = std::string(d_.source().text().substr(begin, end - begin));
+        term.formula = std::move(formula);
+      }
     }
     variable_->terms.push_back(std::move(term));
   }

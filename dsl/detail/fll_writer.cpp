@@ -36,6 +36,8 @@ std::vector<double> term_parameters(const fuzzy::TermShape& shape) {
           p = {t.mean_a, t.standard_deviation_a, t.mean_b, t.standard_deviation_b};
         else if constexpr (std::is_same_v<T, fuzzy::Linear>)
           return t.coefficients;
+        else if constexpr (std::is_same_v<T, fuzzy::Function>)
+          return {};  // the formula is written as text
         else if constexpr (std::is_same_v<T, fuzzy::PiShape>)
           p = {t.bottom_left, t.top_left, t.top_right, t.bottom_right};
         else if constexpr (std::is_same_v<T, fuzzy::SigmoidDifference> ||
@@ -127,6 +129,8 @@ class FllWriter {
   void terms(const std::vector<fuzzy::Term>& terms, const std::string& variable) {
     for (const auto& t : terms) {
       out_ << "  term: " << name(t.name, "term") << " " << fuzzy::term_type_name(t.shape);
+      if (const auto* function = std::get_if<fuzzy::Function>(&t.shape))
+        out_ << " " << line_text(function->formula, "the formula of term '" + t.name + "'");
       for (double p : term_parameters(t.shape)) out_ << " " << number(p);
       out_ << "\n";
       (void)variable;

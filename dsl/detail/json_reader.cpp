@@ -279,7 +279,7 @@ class JsonReader {
                          common::detail::describe_json_value(object, false));
       return std::nullopt;
     }
-    keys(object, pointer, {"name", "type", "parameters", "height"});
+    keys(object, pointer, {"name", "type", "parameters", "height", "formula"});
     TermSpec t;
     t.where = where(pointer);
     t.height_in_parameters = false;
@@ -290,6 +290,32 @@ class JsonReader {
       t.name.where = where(pointer);
     }
     const Json* type = member(object, pointer, "type", Kind::String, true);
+    if (type && type->is_string() && type->get<std::string>() == "Function") {
+      // {"name": "f", "type": "Function", "formula": "x^2 + 1"}
+      t.type = text(*type, pointer + "/type");
+      if (object.contains("parameters"))
+        error(pointer + "/parameters", "a Function term takes a \"formula\" (a string), not parameters");
+      if (const Json* formula = member(object, pointer, "formula", Kind::String, true)) {
+        EmbeddedText f;
+        f.text = formula->get<std::string>();
+        const std::string p = pointer + "/formula";
+        const Where at = where(p);
+        f.where = {at.offset == kNoOffset ? kNoOffset : at.offset + 1, p};
+        if (at.offset != kNoOffset) {
+          const std::string_view raw = source_.text().substr(at.offset);
+          const std::size_t end = raw.find('"', 1);
+          if (raw.substr(0, end).find('\\') != std::string_view::npos)
+            f.offsets = decoded_offsets(source_.text(), at.offset);
+        }
+        t.formula = std::move(f);
+      } else {
+        t.reported = true;
+      }
+      if (const Json* height = member(object, pointer, "height", Kind::Number))
+        t.height = number(*height, pointer + "/height");
+      return t;
+    }
+    if (object.contains("formula")) error(pointer + "/formula", "only a Function term takes a \"formula\"");
     const Json* parameters = member(object, pointer, "parameters", Kind::Array, true);
     // Declared even when incomplete (reported here), so that rules naming it add no errors.
     if (!type || !parameters) return t;

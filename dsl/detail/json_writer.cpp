@@ -36,6 +36,8 @@ std::vector<double> parameters_of(const fuzzy::TermShape& shape) {
           return {t.mean_a, t.standard_deviation_a, t.mean_b, t.standard_deviation_b};
         else if constexpr (std::is_same_v<T, fuzzy::Linear>)
           return t.coefficients;
+        else if constexpr (std::is_same_v<T, fuzzy::Function>)
+          return {};
         else if constexpr (std::is_same_v<T, fuzzy::PiShape>)
           return {t.bottom_left, t.top_left, t.top_right, t.bottom_right};
         else if constexpr (std::is_same_v<T, fuzzy::SigmoidDifference> ||
@@ -163,6 +165,11 @@ class JsonWriter {
       Json term;
       term["name"] = t.name;
       term["type"] = std::string(fuzzy::term_type_name(t.shape));
+      if (const auto* function = std::get_if<fuzzy::Function>(&t.shape)) {
+        term["formula"] = function->formula;
+        terms.push_back(std::move(term));
+        continue;
+      }
       Json parameters = Json::array();
       for (double p : parameters_of(t.shape)) parameters.push_back(number(p, "a term parameter"));
       term["parameters"] = std::move(parameters);

@@ -67,6 +67,7 @@ struct Membership {
     return t.height * a * b;
   }
   double operator()(const Linear&) const { return kNaN; }
+  double operator()(const Function&) const { return kNaN; }  // not checked (warnings skip it)
   double operator()(const PiShape& t) const {
     return t.height * s_shape(x, t.bottom_left, t.top_left) * (1.0 - s_shape(x, t.top_right, t.bottom_right));
   }

@@ -140,16 +140,22 @@ class Resolver {
     rule.propositions.emplace_back();
     const std::string& name = node.variable.text;
     const std::int32_t index = index_of(model_.inputs, name);
+    fuzzy::Proposition& proposition = rule.propositions.back();
     if (index < 0) {
-      if (index_of(model_.outputs, name) >= 0)
-        error(node.variable,
-              "'" + name + "' is an output variable: the antecedent of a rule tests input variables");
-      else
-        error(node.variable, "unknown input variable '" + name + "'" +
-                                 suggestion(name, names_of(model_.inputs)) + late(name));
+      // fuzzylite's chained inference: an output variable tested in an antecedent reads how far
+      // the rules before have activated its term (docs/engine.md).
+      if (const std::int32_t output = index_of(model_.outputs, name); output >= 0) {
+        proposition.variable = output;
+        proposition.kind = fuzzy::VariableKind::Output;
+        hedges_and_term(node, model_.outputs[static_cast<std::size_t>(output)].terms, "output", proposition,
+                        /*consequent=*/false);
+        return;
+      }
+      std::vector<std::string> names = names_of(model_.inputs);
+      for (const auto& out : model_.outputs) names.push_back(out.name);
+      error(node.variable, "unknown variable '" + name + "'" + suggestion(name, names) + late(name));
       return;
     }
-    fuzzy::Proposition& proposition = rule.propositions.back();
     proposition.variable = index;
     hedges_and_term(node, model_.inputs[static_cast<std::size_t>(index)].terms, "input", proposition,
                     /*consequent=*/false);

@@ -38,6 +38,12 @@ std::string format_rule(const fuzzy::Rule& rule, const fuzzy::EngineModel& model
       if (index >= rule.propositions.size()) return {};
       const fuzzy::Proposition& p = rule.propositions[index];
       const auto variable = static_cast<std::size_t>(p.variable);
+      if (p.kind == fuzzy::VariableKind::Output) {
+        if (variable >= model.outputs.size()) return {};
+        stack.push_back(
+            {3, proposition_text(p, model.outputs[variable].name, model.outputs[variable].terms)});
+        continue;
+      }
       if (variable >= model.inputs.size()) return {};
       stack.push_back({3, proposition_text(p, model.inputs[variable].name, model.inputs[variable].terms)});
       continue;
@@ -69,7 +75,7 @@ namespace detail {
 
 bool same_rule_structure(const fuzzy::Rule& a, const fuzzy::Rule& b) {
   const auto same_proposition = [](const fuzzy::Proposition& x, const fuzzy::Proposition& y) {
-    return x.variable == y.variable && x.term == y.term && x.hedges == y.hedges;
+    return x.kind == y.kind && x.variable == y.variable && x.term == y.term && x.hedges == y.hedges;
   };
   const auto same_list = [&](const std::vector<fuzzy::Proposition>& x,
                              const std::vector<fuzzy::Proposition>& y) {

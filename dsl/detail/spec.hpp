@@ -20,6 +20,17 @@ struct Located {
 };
 using LocatedText = Located<std::string>;
 
+// Text embedded in the file (a rule, a formula) with where each of its bytes came from.
+struct EmbeddedText {
+  std::string text;
+  Where where;  // the first byte of `text`
+  // Source offset of each byte of `text` (and one past its end), when the text is not a
+  // contiguous slice of the source (a JSON string with escapes); empty otherwise.
+  std::vector<std::size_t> offsets;
+
+  std::size_t source_offset(std::size_t offset_in_text) const;
+};
+
 struct TermSpec {
   Where where;  // the term as a whole
   LocatedText name;
@@ -28,6 +39,8 @@ struct TermSpec {
   // In FLL the height is the optional trailing parameter; JSON keeps it apart, in `height`.
   bool height_in_parameters = true;
   std::optional<LocatedText> height;
+  // A Function term's formula (FLL: the rest of the line; JSON: "formula").
+  std::optional<EmbeddedText> formula;
   bool reported = false;  // the reader already reported what is wrong with it
 };
 

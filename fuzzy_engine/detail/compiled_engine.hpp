@@ -37,6 +37,16 @@ struct HedgedValue {
   std::uint32_t hedge_begin = 0, hedge_count = 0;
 };
 
+// Chained inference: a proposition over an output variable reads the degree to which the
+// rules evaluated so far activated the term (fuzzylite's Aggregated::activationDegree: the
+// output's aggregation folded from 0 over that term's activations, or their sum without an
+// aggregation), hedges applied. Its value is recomputed just before each rule that reads it.
+struct OutputValue {
+  std::int32_t output = 0, term = 0;
+  std::uint32_t hedge_begin = 0, hedge_count = 0;
+  std::uint32_t value = 0;  // its index in the values
+};
+
 enum class OpCode : std::uint8_t { Value, And, Or };
 struct Instruction {
   OpCode op = OpCode::Value;
@@ -66,6 +76,8 @@ struct RuleSpec {
   double weight = 1.0;
   bool enabled = true;
   std::uint32_t block = 0, index_in_block = 0;
+  // Chained inference: the output values this rule reads, into CompiledEngine::output_values.
+  std::uint32_t output_value_begin = 0, output_value_count = 0;
 };
 
 struct BlockSpec {
@@ -76,6 +88,9 @@ struct BlockSpec {
   Activation activation;
   std::uint32_t rule_begin = 0, rule_count = 0;
   bool min_folds_only = false;  // every rule: one proposition or a fold of Minimum-`and`s
+  // A rule reads an output variable: General activation then computes and triggers rule by
+  // rule, as fuzzylite does (a later rule sees what an earlier one activated).
+  bool chained = false;
 };
 
 struct OutputSpec {
@@ -101,7 +116,9 @@ struct OutputSpec {
   // Bisector only: the samples at fuzzylite's right-side points max - (j + 1/2) dx, stored at
   // index resolution - 1 - j (next to the left-side point they approximate).
   std::vector<double> samples_right;
-  std::vector<std::int32_t> dynamic_row;  // per term: row in the workspace (Linear terms) or kNone
+  // Per term: its row in the workspace, or kNone. Linear terms and Function terms that read
+  // variables depend on the evaluation: they are sampled at each one.
+  std::vector<std::int32_t> dynamic_row;
   std::size_t dynamic_rows = 0;
   // Maximum aggregation of Minimum or AlgebraicProduct implications over finite,
   // non-negative samples: activations of one term combine into one degree first (exact).
@@ -118,6 +135,7 @@ struct OutputSpec {
   std::size_t reals_aggregated_right = 0;  // [padded] (Bisector)
   std::size_t reals_combined = 0;          // [2 * terms]
   std::size_t reals_dynamic = 0;           // [dynamic_rows * padded]
+  std::size_t reals_dynamic_right = 0;     // [dynamic_rows * padded] (Bisector: right-side points)
 };
 
 inline constexpr std::size_t kLanes = 16;  // the kernel's block of samples
@@ -134,8 +152,11 @@ struct CompiledEngine {
   std::vector<GaussianSlot> gaussian_slots;
   std::vector<ShapeSlot> shape_slots;
   std::size_t slot_count = 0;
-  std::vector<HedgedValue> hedged_values;  // values [slot_count, slot_count + hedged)
-  std::vector<double> constants;           // values [slot_count + hedged, ...)
+  std::vector<HedgedValue> hedged_values;         // values [slot_count, slot_count + hedged)
+  std::vector<double> constants;                  // values [slot_count + hedged, ...)
+  std::size_t static_value_count = 0;             // slots, hedged values, constants
+  std::vector<OutputValue> output_values;         // values [static_value_count, value_count)
+  std::vector<std::uint32_t> rule_output_values;  // into output_values, per rule (RuleSpec)
   std::size_t value_count = 0;
   std::vector<Hedge> hedges;
   std::vector<std::uint32_t> fold_values;

@@ -48,7 +48,15 @@ std::string describe(const TermShape& shape) {
           p = {t.mean_a, t.standard_deviation_a, t.mean_b, t.standard_deviation_b, t.height};
         else if constexpr (std::is_same_v<T, Linear>)
           p = t.coefficients;
-        else if constexpr (std::is_same_v<T, PiShape>)
+        else if constexpr (std::is_same_v<T, Function>) {
+          // The formula as written and its program, step by step.
+          text += " " + t.formula + " |";
+          for (const FunctionStep& step : t.program) {
+            p.push_back(static_cast<double>(step.op));
+            p.push_back(static_cast<double>(step.index));
+            p.push_back(step.value);
+          }
+        } else if constexpr (std::is_same_v<T, PiShape>)
           p = {t.bottom_left, t.top_left, t.top_right, t.bottom_right, t.height};
         else if constexpr (std::is_same_v<T, SigmoidDifference> || std::is_same_v<T, SigmoidProduct>)
           p = {t.left, t.rising, t.falling, t.right, t.height};

@@ -15,6 +15,7 @@
 
 #include "dsl/detail/membership.hpp"
 #include "dsl/rulebase.hpp"
+#include "fuzzy_engine/membership.hpp"
 #include "fuzzy_engine/names.hpp"
 #include "model_compare.hpp"
 
@@ -108,6 +109,8 @@ std::vector<double> our_parameters(const fuzzy::TermShape& shape) {
           return {t.mean_a, t.standard_deviation_a, t.mean_b, t.standard_deviation_b, t.height};
         else if constexpr (std::is_same_v<T, Linear>)
           return t.coefficients;
+        else if constexpr (std::is_same_v<T, Function>)
+          return {};
         else if constexpr (std::is_same_v<T, PiShape>)
           return {t.bottom_left, t.top_left, t.top_right, t.bottom_right, t.height};
         else if constexpr (std::is_same_v<T, SigmoidDifference> || std::is_same_v<T, SigmoidProduct>)
@@ -152,10 +155,13 @@ std::string our_postfix(const fuzzy::Rule& rule, const fuzzy::EngineModel& model
       out += " or";
     else {
       const auto& p = rule.propositions.at(static_cast<std::size_t>(node.proposition));
-      const auto& v = model.inputs.at(static_cast<std::size_t>(p.variable));
-      out += " " + v.name + " is";
+      const auto index = static_cast<std::size_t>(p.variable);
+      const bool output = p.kind == fuzzy::VariableKind::Output;
+      const std::string& name = output ? model.outputs.at(index).name : model.inputs.at(index).name;
+      const auto& terms = output ? model.outputs.at(index).terms : model.inputs.at(index).terms;
+      out += " " + name + " is";
       for (auto h : p.hedges) out += " " + std::string(fuzzy::name_of(h));
-      if (p.term != fuzzy::kNoTerm) out += " " + v.terms.at(static_cast<std::size_t>(p.term)).name;
+      if (p.term != fuzzy::kNoTerm) out += " " + terms.at(static_cast<std::size_t>(p.term)).name;
     }
   }
   return collapse(out);
@@ -194,6 +200,23 @@ void compare_variable(const OurVariable& ours, const fl::Variable* theirs) {
     // pow/exp may be evaluated in a different order; 1e-12 of a degree in [0, 1] is far below
     // anything the warning's 1e-3 threshold could notice.
     if (std::holds_alternative<fuzzy::Linear>(ours.terms[t].shape)) continue;
+    if (const auto* function = std::get_if<fuzzy::Function>(&ours.terms[t].shape)) {
+      // The same formula text, and the same values: our parser's program against fuzzylite's
+      // parse tree, over the range, with every variable still NaN (a fresh engine) in both.
+      const auto* theirs_function = dynamic_cast<const fl::Function*>(term);
+      REQUIRE(theirs_function);
+      CHECK(theirs_function->getFormula() == function->formula);
+      const fl::Engine* engine = theirs_function->getEngine();
+      REQUIRE(engine);
+      const std::vector<double> inputs(engine->numberOfInputVariables(), fl::nan);
+      const std::vector<double> outputs(engine->numberOfOutputVariables(), fl::nan);
+      for (int i = 0; i <= 200; ++i) {
+        const double x = ours.minimum + (ours.maximum - ours.minimum) * i / 200.0;
+        const double a = fuzzy::membership(ours.terms[t].shape, x, inputs, outputs), b = term->membership(x);
+        CHECK(((std::isnan(a) && std::isnan(b)) || a == b));
+      }
+      continue;
+    }
     for (int i = 0; i <= 200; ++i) {
       const double x = ours.minimum + (ours.maximum - ours.minimum) * i / 200.0;
       CHECK(dsl::detail::membership(ours.terms[t].shape, x) == Approx(term->membership(x)).margin(1e-12));

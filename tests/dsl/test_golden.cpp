@@ -47,7 +47,9 @@ void check_golden(const std::string& name, const std::string& extension, bool ex
 // The defects of the list.
 GOLDEN_ERROR("unknown_keyword", "unknown keyword, with a suggestion")
 GOLDEN_ERROR("unknown_section", "unknown section (and the section is still read as meant)")
-GOLDEN_ERROR("unknown_term_type", "unknown term type, and the unsupported Function")
+GOLDEN_ERROR("unknown_term_type", "unknown term type, and a formula naming an unknown variable")
+GOLDEN_ERROR("formula_errors",
+             "Function formulas: names, unary minus, exponents, calls, parentheses, late variables")
 GOLDEN_ERROR("unknown_variable", "unknown variable in an antecedent and in a consequent")
 GOLDEN_ERROR("unknown_term", "unknown term of an input and of an output variable")
 GOLDEN_ERROR("unknown_hedge", "unknown hedge")
@@ -60,7 +62,7 @@ GOLDEN_ERROR("wrong_parameter_count", "wrong parameter count for a term type")
 GOLDEN_ERROR("non_numeric_parameter", "non-numeric term parameters")
 GOLDEN_ERROR("nan_parameter", "NaN term parameter")
 GOLDEN_ERROR("infinite_parameter", "infinite range and term parameter")
-GOLDEN_ERROR("range_min_not_less", "range with min >= max")
+GOLDEN_ERROR("range_min_not_less", "range with min > max (an error) and min == max (a warning)")
 GOLDEN_ERROR("missing_range", "missing range (fuzzylite would use -inf..inf)")
 GOLDEN_ERROR("missing_then", "missing 'then'")
 GOLDEN_ERROR("unbalanced_parentheses", "unbalanced parentheses, both ways")
@@ -73,7 +75,7 @@ GOLDEN_ERROR("non_utf8", "a non-UTF-8 file")
 GOLDEN_ERROR("control_character", "a control character")
 // More defects: syntax, structure and settings.
 GOLDEN_ERROR("many_errors", "every error of a file is reported, each at its place")
-GOLDEN_ERROR("output_in_antecedent", "an output variable in an antecedent")
+GOLDEN_WARNING("output_in_antecedent", "an output variable in an antecedent (chained inference) is read")
 GOLDEN_ERROR("keyword_case", "keywords in the wrong case")
 GOLDEN_ERROR("missing_if_and_empty_rule", "a rule without 'if', and an empty rule")
 GOLDEN_ERROR("misspelt_rule_keywords", "a misspelt and, or, then between propositions is named")
@@ -124,3 +126,7 @@ GOLDEN_JSON("json_not_a_rulebase", "a JSON file that is not a rulebase")
 GOLDEN_FIS("fis_syntax", "syntax errors, each at its line")
 GOLDEN_FIS("fis_structure", "counts, types, methods and keys that do not fit")
 GOLDEN_FIS("fis_rules", "rule lines with bad indices, hedges, connectives, weights, and renamed names")
+TEST_CASE("warning (.fis): padded parameters, counts, fuzzylite's keys, Octave's hedges are read",
+          "[golden]") {
+  check_golden("fis_real_world", ".fis", true);
+}

@@ -1,11 +1,14 @@
 #include "random_model.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <string>
 #include <type_traits>
 #include <variant>
+
+#include "fuzzy_engine/function.hpp"
 
 namespace fuzzynav::test {
 namespace fz = fuzzynav::fuzzy;
@@ -74,8 +77,95 @@ std::vector<double> parameters_of(const fz::TermShape& shape) {
           return {t.vertex_a, t.vertex_b, t.vertex_c, t.vertex_d};
         else if constexpr (std::is_same_v<T, fz::Triangle>)
           return {t.vertex_a, t.vertex_b, t.vertex_c};
+        else if constexpr (std::is_same_v<T, fz::Function>)
+          return {};
       },
       shape);
+}
+
+// ---- random formulas ----------------------------------------------------------------------
+// A tree printed with the fewest parentheses fuzzylite's precedence needs (and now and then
+// more), and compiled to the postfix program the same tree means.
+struct Formula {
+  std::string text;
+  int precedence = 1000;  // of the top operator (1000: an operand or a call)
+  std::vector<fz::FunctionStep> program;
+};
+
+std::string number_text(double v) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+Formula leaf(Rng& rng, std::size_t inputs, std::size_t outputs) {
+  Formula f;
+  const int draw = integer(rng, 0, 9);
+  if (draw < 4) {
+    f.text = "x";
+    f.program.push_back({fz::FunctionOp::X, 0, 0.0});
+  } else if (draw < 6 || (inputs == 0 && outputs == 0)) {
+    const double v = chance(rng, 0.3) ? static_cast<double>(integer(rng, 0, 4)) : uniform(rng, 0.05, 9.95);
+    f.text = number_text(v);
+    f.program.push_back({fz::FunctionOp::Number, 0, std::stod(f.text)});
+  } else if (draw < 9 || outputs == 0) {
+    const auto i = static_cast<std::int32_t>(integer(rng, 0, static_cast<int>(inputs) - 1));
+    f.text = "in" + std::to_string(i);
+    f.program.push_back({fz::FunctionOp::Input, i, 0.0});
+  } else {
+    const auto o = static_cast<std::int32_t>(integer(rng, 0, static_cast<int>(outputs) - 1));
+    f.text = "out" + std::to_string(o);
+    f.program.push_back({fz::FunctionOp::Output, o, 0.0});
+  }
+  return f;
+}
+
+std::string wrapped(const Formula& f, bool parenthesize) {
+  return parenthesize ? "(" + f.text + ")" : f.text;
+}
+
+Formula random_formula(Rng& rng, std::size_t inputs, std::size_t outputs, int depth) {
+  if (depth == 0 || chance(rng, 0.25)) return leaf(rng, inputs, outputs);
+  const auto steps = fz::function_steps();
+  const fz::FunctionStepInfo& info =
+      steps[static_cast<std::size_t>(integer(rng, 0, static_cast<int>(steps.size()) - 1))];
+  Formula a = random_formula(rng, inputs, outputs, depth - 1);
+  Formula out;
+  const bool extra = chance(rng, 0.15);  // redundant parentheses
+  if (info.kind == fz::FunctionStepKind::Function) {
+    Formula b;
+    out.text = std::string(info.name) + "(" + a.text;
+    out.program = a.program;
+    if (info.arity == 2) {
+      b = random_formula(rng, inputs, outputs, depth - 1);
+      out.text += ", " + b.text;
+      out.program.insert(out.program.end(), b.program.begin(), b.program.end());
+    }
+    out.text += ")";
+  } else if (info.arity == 1) {
+    // A prefix operator binds tighter than everything: its operand needs parentheses unless
+    // it is an operand, a call or another prefix operation.
+    out.text = std::string(info.name) + wrapped(a, a.precedence < info.precedence || extra);
+    out.program = a.program;
+    out.precedence = info.precedence;
+  } else {
+    Formula b = random_formula(rng, inputs, outputs, depth - 1);
+    const int p = info.precedence;
+    // Left-associative: the left operand keeps equal precedence bare, the right one needs
+    // parentheses; right-associative (^) the other way round.
+    const bool left_parens = info.right_associative ? a.precedence <= p : a.precedence < p;
+    const bool right_parens = info.right_associative ? b.precedence < p : b.precedence <= p;
+    const bool word = info.name == "and" || info.name == "or";
+    const std::string op =
+        word || chance(rng, 0.5) ? " " + std::string(info.name) + " " : std::string(info.name);
+    out.text =
+        wrapped(a, left_parens || extra) + op + wrapped(b, right_parens || (extra && chance(rng, 0.5)));
+    out.program = a.program;
+    out.program.insert(out.program.end(), b.program.begin(), b.program.end());
+    out.precedence = p;
+  }
+  out.program.push_back({info.op, 0, 0.0});
+  return out;
 }
 
 }  // namespace
@@ -289,10 +379,28 @@ fz::Activation random_activation(Rng& rng) {
 
 }  // namespace
 
-fz::EngineModel random_engine(Rng& rng) {
+fz::Function random_function(Rng& rng, std::size_t inputs, std::size_t outputs, bool bounded) {
+  Formula f = random_formula(rng, inputs, outputs, integer(rng, 1, 4));
+  if (bounded) {
+    // min(1, max(0, f)): a membership degree (NaN-ignoring: a NaN f gives 0).
+    Formula clamped;
+    clamped.text = "min(1, max(0, " + f.text + "))";
+    clamped.program = {{fz::FunctionOp::Number, 0, 1.0}, {fz::FunctionOp::Number, 0, 0.0}};
+    clamped.program.insert(clamped.program.end(), f.program.begin(), f.program.end());
+    clamped.program.push_back({fz::FunctionOp::Max, 0, 0.0});
+    clamped.program.push_back({fz::FunctionOp::Min, 0, 0.0});
+    f = std::move(clamped);
+  }
+  return fz::Function{f.text, f.program};
+}
+
+fz::EngineModel random_engine(Rng& rng, const RandomEngineOptions& options) {
   fz::EngineModel model;
   model.name = "random";
   const int inputs = integer(rng, 1, 4);
+  // Drawn before the inputs only when their Function terms may read outputs (so that the
+  // classic engines' random stream stays as it was).
+  int outputs = options.functions ? integer(rng, 1, 3) : 0;
   for (int i = 0; i < inputs; ++i) {
     fz::InputVariable in;
     in.name = "in" + std::to_string(i);
@@ -305,7 +413,13 @@ fz::EngineModel random_engine(Rng& rng) {
       in.terms.push_back(fz::Term{"t" + std::to_string(t), random_shape(rng, in.minimum, in.maximum)});
     model.inputs.push_back(std::move(in));
   }
-  const int outputs = integer(rng, 1, 3);
+  // Function terms on inputs read the inputs and the outputs' previous values.
+  if (options.functions)
+    for (auto& in : model.inputs)
+      for (auto& term : in.terms)
+        if (chance(rng, 0.25))
+          term.shape = random_function(rng, model.inputs.size(), static_cast<std::size_t>(outputs), true);
+  if (!options.functions) outputs = integer(rng, 1, 3);
   for (int o = 0; o < outputs; ++o) {
     fz::OutputVariable out;
     out.name = "out" + std::to_string(o);
@@ -340,6 +454,13 @@ fz::EngineModel random_engine(Rng& rng) {
       out.terms.push_back(fz::Term{
           "t" + std::to_string(t),
           random_output_shape(rng, kind, out.minimum, out.maximum, static_cast<std::size_t>(inputs))});
+    // A formula in an output: sampled by integral defuzzifiers (bounded: a membership
+    // function), taken at the activation degree by the weighted ones (any value).
+    if (options.functions)
+      for (auto& term : out.terms)
+        if (chance(rng, 0.25))
+          term.shape = random_function(rng, static_cast<std::size_t>(inputs),
+                                       static_cast<std::size_t>(outputs), kind == OutputKind::Mamdani);
     model.outputs.push_back(std::move(out));
   }
   const int blocks = chance(rng, 0.8) ? 1 : 2;
@@ -357,14 +478,19 @@ fz::EngineModel random_engine(Rng& rng) {
       const int leaves = chance(rng, 0.3) ? 1 : integer(rng, 2, 4);
       for (int p = 0; p < leaves; ++p) {
         fz::Proposition proposition;
-        proposition.variable = integer(rng, 0, inputs - 1);
-        const auto& in = model.inputs[static_cast<std::size_t>(proposition.variable)];
+        // Chained inference: the degree the rules so far gave a term of an output.
+        const bool output = options.chained && chance(rng, 0.3);
+        proposition.kind = output ? fz::VariableKind::Output : fz::VariableKind::Input;
+        proposition.variable = integer(rng, 0, (output ? outputs : inputs) - 1);
+        const std::size_t term_count =
+            output ? model.outputs[static_cast<std::size_t>(proposition.variable)].terms.size()
+                   : model.inputs[static_cast<std::size_t>(proposition.variable)].terms.size();
         proposition.hedges = random_hedges(rng, 0.3, 0.3);
         if (chance(rng, 0.05)) {
           proposition.hedges.push_back(fz::Hedge::Any);
           proposition.term = fz::kNoTerm;
         } else {
-          proposition.term = integer(rng, 0, static_cast<int>(in.terms.size()) - 1);
+          proposition.term = integer(rng, 0, static_cast<int>(term_count) - 1);
         }
         rule.propositions.push_back(std::move(proposition));
       }

@@ -28,9 +28,23 @@ fuzzy::TermShape random_output_shape(Rng& rng, OutputKind kind, double lo, doubl
 // widened by 20 % on each side, and NaN and +-inf.
 std::vector<double> characteristic_points(Rng& rng, const fuzzy::TermShape& shape, double lo, double hi);
 
+// What random_engine may add beyond the classic term types and input propositions.
+struct RandomEngineOptions {
+  // Output variables in antecedents (fuzzylite's chained inference), 30 % of the propositions.
+  bool chained = false;
+  // Function terms (random formulas over x, the inputs and the outputs, with every operator
+  // and function of fuzzylite's formula language, printed with minimal parentheses so that
+  // fuzzylite's precedence decides) among the input and output terms.
+  bool functions = false;
+};
+
 // A random engine: 1-4 inputs, 1-3 outputs, 1-12 rules with random hedges, parentheses,
 // weights, operators, activation methods and defuzzifiers.
-fuzzy::EngineModel random_engine(Rng& rng);
+fuzzy::EngineModel random_engine(Rng& rng, const RandomEngineOptions& options = {});
+
+// A random formula: its program and its text in fuzzylite's language (the same tree). The
+// value is clamped into [0, 1] when `bounded` (a membership function), else left as is.
+fuzzy::Function random_function(Rng& rng, std::size_t inputs, std::size_t outputs, bool bounded);
 
 // A random input vector for `model`: mostly inside the ranges, partly outside, rarely NaN/inf.
 std::vector<double> random_inputs(Rng& rng, const fuzzy::EngineModel& model);

@@ -8,11 +8,13 @@
 #include <catch2/catch.hpp>
 #include <fl/Headers.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <variant>
 
 #include "fuzzy_engine/engine.hpp"
 #include "fuzzy_engine/fuzzylite_bridge.hpp"
@@ -136,4 +138,38 @@ TEST_CASE("random engines evaluate as in fuzzylite", "[differential][fuzzylite]"
   CHECK(compared.values >= static_cast<int>(engines) * 12);
   // Most comparisons are of numbers, not of NaN = NaN (the generator makes rules fire).
   CHECK(compared.finite > compared.values / 2);
+}
+
+// fuzzylite's chained inference (output variables in antecedents, read as the degree the rules
+// before have activated the term; General activation then computes and triggers rule by rule)
+// and Function terms (formulas over x, the inputs and the outputs' values), alone and together.
+TEST_CASE("random chained and Function engines evaluate as in fuzzylite", "[differential][fuzzylite]") {
+  fl::fuzzylite::setDecimals(17);
+  const std::uint64_t seed = env_or("FUZZYNAV_DIFF_SEED", 20240611) + 1;
+  const std::uint64_t engines = std::max<std::uint64_t>(1, env_or("FUZZYNAV_DIFF_ENGINES", 1000) / 2);
+  Rng rng(seed);
+  Compared compared;
+  int chained = 0, functions = 0;
+  for (std::uint64_t i = 0; i < engines; ++i) {
+    fuzzynav::test::RandomEngineOptions options;
+    options.chained = i % 3 != 1;
+    options.functions = i % 3 != 0;
+    const fz::EngineModel model = fuzzynav::test::random_engine(rng, options);
+    INFO("seed " << seed << ", engine #" << i << " (chained " << options.chained << ", functions "
+                 << options.functions << ")");
+    for (const auto& block : model.rule_blocks)
+      for (const auto& rule : block.rules)
+        for (const auto& p : rule.propositions) chained += p.kind == fz::VariableKind::Output;
+    for (const auto& in : model.inputs)
+      for (const auto& term : in.terms) functions += std::holds_alternative<fz::Function>(term.shape);
+    for (const auto& out : model.outputs)
+      for (const auto& term : out.terms) functions += std::holds_alternative<fz::Function>(term.shape);
+    const auto reference = fz::fuzzylite_from_model(model);
+    compared += compare(model, *reference, rng, 12);
+  }
+  CHECK(compared.values >= static_cast<int>(engines) * 12);
+  CHECK(compared.finite > compared.values / 2);
+  // The generator did make what this test is about.
+  CHECK(chained > static_cast<int>(engines) / 2);
+  CHECK(functions > static_cast<int>(engines) / 2);
 }

@@ -21,5 +21,6 @@ TEST_CASE("term type names follow TermShape's alternatives", "[names]") {
   CHECK(term_type_name(TermShape{Gaussian{0.0, 1.0}}) == "Gaussian");
   CHECK(term_type_name(TermShape{ZShape{0.0, 1.0}}) == "ZShape");
   CHECK(term_type_name(TermShape{Bell{0.0, 1.0, 2.0}}) == "Bell");
-  CHECK(term_type_names().size() == 20);
+  CHECK(term_type_name(TermShape{Function{"x", {{FunctionOp::X, 0, 0.0}}}}) == "Function");
+  CHECK(term_type_names().size() == 21);
 }
