@@ -52,8 +52,11 @@ TEST_CASE("evaluate allocates nothing on random engines (every operator, activat
           "[allocations]") {
   fuzzynav::test::Rng rng(99);
   long total = 0;
-  for (int e = 0; e < 300; ++e) {
-    const fz::EngineModel model = fuzzynav::test::random_engine(rng);
+  for (int e = 0; e < 400; ++e) {
+    // A quarter with chained inference and Function terms (formula programs on a fixed stack).
+    fuzzynav::test::RandomEngineOptions options;
+    options.chained = options.functions = e % 4 == 3;
+    const fz::EngineModel model = fuzzynav::test::random_engine(rng, options);
     const fz::Engine engine = fz::compile(model);
     fz::Workspace workspace(engine);
     std::vector<std::vector<double>> inputs;
