@@ -451,12 +451,7 @@ NavigatorLoad parse_navigator(std::string_view text, const std::string& file_nam
   const Json& document = *parsed.document;
   Context context;
   NavigatorSpec spec;
-  const common::JsonIndex positions(text);
-  // A repeated member would be read as its last value only: refuse it, naming both.
-  for (const auto& [pointer, offset] : positions.duplicate_keys()) {
-    (void)offset;
-    context.error_at_name(pointer, "this member is given twice in its object (JSON keeps only the last)");
-  }
+  // (parse_json refuses a key given twice in an object: JSON would keep only the last.)
   if (!document.is_object()) {
     context.error("", "a navigator must be a JSON object, found " +
                           common::detail::describe_json_value(document, true));
@@ -518,6 +513,7 @@ NavigatorLoad parse_navigator(std::string_view text, const std::string& file_nam
     if (context.errors.empty()) check_navigator(spec, context);
   }
 
+  const common::JsonIndex positions(context.errors.empty() ? std::string_view() : text);
   for (const Pending& pending : context.errors) {
     const std::size_t offset = positions.nearest_offset(pending.locate, pending.member_name);
     result.diagnostics.push_back(common::diagnostic_at(text, file_name, offset, pending.message,

@@ -216,6 +216,8 @@ void read_group(const Json& node, const std::string& path, const std::filesystem
         }
         group.settings.emplace_back(key, number);
       }
+      if (const auto conflict = settings_conflict(*group.generator, group.settings))
+        r.error(settings_path, *conflict);
     }
   }
   if (const Json* seeds = r.member(node, path, "seeds", true))
@@ -283,13 +285,14 @@ SuiteLoad parse_suite(std::string_view text, const std::string& file_name,
     r.error("",
             "a suite must be a JSON object, found " + common::detail::describe_json_value(document, true));
   } else {
-    r.unknown_members(
-        document, "",
-        {"name", "description", "rulebase", "vehicle", "controllers", "mu", "nominal_speed", "groups"});
+    r.unknown_members(document, "",
+                      {"name", "description", "rulebase", "navigator", "vehicle", "controllers", "mu",
+                       "nominal_speed", "groups"});
     if (const Json* name = r.member(document, "", "name", false)) r.name(*name, "/name", suite.name);
     if (const Json* description = r.member(document, "", "description", false))
       r.string(*description, "/description", suite.description);
     for (const auto& [key, target] : {std::pair<const char*, std::string*>{"rulebase", &suite.rulebase},
+                                      std::pair<const char*, std::string*>{"navigator", &suite.navigator},
                                       std::pair<const char*, std::string*>{"vehicle", &suite.vehicle}}) {
       std::string written;
       if (const Json* node = r.member(document, "", key, false))
@@ -450,6 +453,7 @@ SuiteWorlds expand_suite(const Suite& suite, const Footprint& footprint, unsigne
     }
     if (job.ok) {
       w.scenario.rulebase = suite.rulebase;
+      w.scenario.navigator = suite.navigator;
       w.scenario.vehicle = suite.vehicle;
     }
   };

@@ -16,7 +16,8 @@
 #include "common/diagnostic.hpp"
 #include "dsl/rulebase.hpp"
 #include "nav/navigator.hpp"
-#include "sim/batch.hpp"
+#include "experiment/records.hpp"
+#include "experiment/runner.hpp"
 #include "sim/run.hpp"
 #include "sim/run_output.hpp"
 #include "sim/suite.hpp"
@@ -65,7 +66,7 @@ std::string hash_of(const Json& object) {
   std::string text;
   for (const auto& [key, value] : fields) text += key + "=" + value + "\n";
   char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(sim::fnv1a64(text)));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(experiment::fnv1a64(text)));
   return hex;
 }
 
@@ -129,27 +130,28 @@ void check_suite(const std::string& name, std::size_t part = 0, std::size_t part
   for (const std::string& c : load.suite->controllers)
     for (const auto& [n, kind] : sim::controller_names())
       if (n == c) kinds.push_back(kind);
-  std::vector<sim::BatchRun> runs;
-  const std::vector<sim::BatchRun> all = sim::plan_runs(worlds.worlds, kinds, load.suite->mu);
+  std::vector<experiment::BatchRun> runs;
+  const std::vector<experiment::BatchRun> all = experiment::plan_runs(worlds.worlds, kinds, load.suite->mu);
   for (std::size_t i = part; i < all.size(); i += parts) runs.push_back(all[i]);
-  sim::BatchContext context;
+  experiment::BatchContext context;
   context.vehicle = &params;
   context.navigator = paper.evaluator.get();
   context.navigation = &paper.navigation;
   context.nominal_speed = load.suite->nominal_speed;
   std::size_t checked = 0;
   std::vector<std::string> wrong;
-  sim::run_batch(worlds.worlds, runs, context, threads, [&](std::size_t i, const sim::RunResult& result) {
-    const sim::BatchRun& run = runs[i];
-    const sim::SuiteWorld& world = worlds.worlds[run.world];
-    const std::string line = sim::run_record_line(world, run, result.metrics, context);
-    const std::string key = "suite:" + name + "|" + world.id + "|" +
-                            std::string(sim::name_of(run.controller)) + "|" + Json(run.mu).dump();
-    const auto found = golden().find(key);
-    if (found == golden().end() || found->second != hash_of(Json::parse(line)))
-      wrong.push_back(key + ": " + line);
-    ++checked;
-  });
+  experiment::run_batch(
+      worlds.worlds, runs, context, threads, [&](std::size_t i, const sim::RunResult& result) {
+        const experiment::BatchRun& run = runs[i];
+        const sim::SuiteWorld& world = worlds.worlds[run.world];
+        const std::string line = experiment::run_record_line(world, run, result.metrics, context);
+        const std::string key = "suite:" + name + "|" + world.id + "|" +
+                                std::string(sim::name_of(run.controller)) + "|" + Json(run.mu).dump();
+        const auto found = golden().find(key);
+        if (found == golden().end() || found->second != hash_of(Json::parse(line)))
+          wrong.push_back(key + ": " + line);
+        ++checked;
+      });
   CHECK(checked == runs.size());
   CHECK(runs.size() >= all.size() / parts);
   for (const std::string& w : wrong) FAIL_CHECK("differs from before navigator files: " << w);

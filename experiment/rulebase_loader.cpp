@@ -1,4 +1,4 @@
-#include "apps/rulebase_loader.hpp"
+#include "experiment/rulebase_loader.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -8,7 +8,7 @@
 #include "fuzzy_engine/engine.hpp"
 #include "dsl/rulebase.hpp"
 
-namespace fuzzynav::app {
+namespace fuzzynav::experiment {
 namespace {
 
 dsl::Diagnostic error(const std::string& file, std::string message) {
@@ -34,14 +34,7 @@ LoadedRulebase load_rulebase(const std::string& path) {
   dsl::LoadResult loaded = dsl::load_rulebase(path);
   result.diagnostics = std::move(loaded.diagnostics);
   result.model = std::move(loaded.model);
-  if (result.model && result.format == "fll") {
-    // The FLL text, for a fuzzylite backend that reads the file with fuzzylite's own importer.
-    // dsl::load_rulebase has already read, size-checked and validated the same file.
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    result.text = text.str();
-  }
+  result.text = std::move(loaded.text);  // the bytes the model was read from, read once
   return result;
 }
 
@@ -61,4 +54,4 @@ std::optional<LoadedRulebase> load_rulebase_or_report(const std::string& path, s
   return loaded;
 }
 
-}  // namespace fuzzynav::app
+}  // namespace fuzzynav::experiment
