@@ -137,6 +137,9 @@ struct PlannerSpec {
   double lookahead = 1.2;          // m along the path: the sub-goal
   double clearance_weight = 4.0;   // extra cost per cell at the inflation's edge (quadratic decay)
   double unreachable_after = 3.0;  // s without a path before the run ends "unreachable"
+  // s between plans: in between the robot follows its path, with the map's changes kept for the
+  // next plan, unless one blocks the path (then at once); 0: every navigation step.
+  double replan_period = 0.25;
 };
 
 // The recovery state machine (docs/navigation.md): when the robot made less than

@@ -271,6 +271,7 @@ void visit_planner(V& v, S& s) {
   v("lookahead", s.lookahead, positive(100.0));
   v("clearance_weight", s.clearance_weight, non_negative(1e6));
   v("unreachable_after", s.unreachable_after, positive(1e6));
+  v("replan_period", s.replan_period, non_negative(1e3));
 }
 
 template <class V, class S>

@@ -62,7 +62,8 @@ class OccupancyGrid {
   bool in_goal(std::int32_t cell) const { return goal_[static_cast<std::size_t>(cell)] != 0; }
 
   // Integrates rays taken at `pose` (body-frame angles). Rays that hit nothing clear up to
-  // `max_length` (or their range, when shorter). Call commit() after the batch.
+  // `max_length` (or their range, when shorter). Call commit() after the batch: the rays between
+  // two commits update each cell at most once with a miss and once with a hit.
   void integrate(const Pose& pose, std::span<const RayReading> rays, double max_length);
   // A single ray from `from` along the world angle `angle`.
   void integrate_ray(Point from, double angle, double range, bool hit, double max_length);

@@ -9,11 +9,18 @@ namespace fuzzynav::nav {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-constexpr double kSqrt2 = 1.4142135623730951;
 // Neighbour order: the four sides, then the four diagonals (ties go to the first).
 constexpr int kDx[8] = {1, 0, -1, 0, 1, -1, -1, 1};
 constexpr int kDy[8] = {0, 1, 0, -1, 1, 1, -1, -1};
-constexpr double kLength[8] = {1.0, 1.0, 1.0, 1.0, kSqrt2, kSqrt2, kSqrt2, kSqrt2};
+// Step lengths in cost units: a side is kUnit, a diagonal sqrt(2) kUnit rounded (1.4142).
+constexpr Planner::Cost kDiagonal = 14142;
+constexpr Planner::Cost kStep[8] = {Planner::kUnit, Planner::kUnit, Planner::kUnit, Planner::kUnit,
+                                    kDiagonal,      kDiagonal,      kDiagonal,      kDiagonal};
+
+Planner::Cost add(Planner::Cost a, Planner::Cost b) {
+  if (a >= Planner::kNever || b >= Planner::kNever) return Planner::kNever;
+  return std::min(a + b, Planner::kNever);
+}
 
 }  // namespace
 
@@ -25,62 +32,78 @@ Planner::Planner(const OccupancyGrid& grid, const PlannerSpec& spec, Point targe
       height_(grid.height()),
       open_(grid.cell_count()) {
   const std::size_t cells = grid.cell_count();
-  g_.assign(cells, kInfinity);
-  rhs_.assign(cells, kInfinity);
-  cost_.assign(cells, 1.0f);
+  g_.assign(cells, kNever);
+  rhs_.assign(cells, kNever);
+  cost_.assign(cells, static_cast<std::int32_t>(kUnit));
   on_path_.assign(cells, 0);
   path_.reserve(cells);
+  pending_flag_.assign(cells, 0);
+  pending_.reserve(cells);
   if (spec.algorithm == PlannerAlgorithm::AStar) {
     closed_.assign(cells, 0);
     parent_.assign(cells, -1);
+    astar_cost_.assign(cells, static_cast<std::int32_t>(kUnit));
   }
   for (std::size_t c = 0; c < cells; ++c)
     if (grid.in_goal(static_cast<std::int32_t>(c))) goals_.push_back(static_cast<std::int32_t>(c));
   subgoal_ = target;
 }
 
-double Planner::heuristic(std::int32_t a, std::int32_t b) const {
-  const int dx = std::abs(a % width_ - b % width_), dy = std::abs(a / width_ - b / width_);
-  return static_cast<double>(dx + dy) + (kSqrt2 - 2.0) * static_cast<double>(std::min(dx, dy));
+Planner::Cost Planner::heuristic(std::int32_t a, std::int32_t b) const {
+  const Cost dx = std::abs(a % width_ - b % width_), dy = std::abs(a / width_ - b / width_);
+  return kUnit * (std::max(dx, dy) - std::min(dx, dy)) + kDiagonal * std::min(dx, dy);
 }
 
-// The cost of moving from `from` to its neighbour `to` in `direction`, in cells, as this search
-// sees the costs (D* Lite: its snapshot; A*: the grid now).
-double Planner::edge(std::int32_t, std::int32_t to, int direction) const {
-  const float c =
-      spec_.algorithm == PlannerAlgorithm::DStarLite ? cost_[static_cast<std::size_t>(to)] : grid_->cost(to);
-  return kLength[direction] * static_cast<double>(c);
+std::int32_t Planner::units(float cost) {
+  if (cost == kBlocked) return kBlockedUnits;
+  return static_cast<std::int32_t>(std::llround(static_cast<double>(cost) * static_cast<double>(kUnit)));
 }
+
+std::int32_t Planner::cost_seen(std::int32_t cell) const {
+  return spec_.algorithm == PlannerAlgorithm::DStarLite ? cost_[static_cast<std::size_t>(cell)]
+                                                        : astar_cost_[static_cast<std::size_t>(cell)];
+}
+
+// A side step costs the cell's units, a diagonal one 1.4142 times that, rounded.
+Planner::Cost Planner::step_cost(int direction, std::int32_t cell_units) {
+  if (cell_units == kBlockedUnits) return kNever;
+  const Cost u = cell_units;
+  return direction < 4 ? u : (u * kDiagonal + kUnit / 2) / kUnit;
+}
+
+// The cost of moving from a cell to its neighbour `to` in `direction`, as this search sees the
+// costs (D* Lite: its snapshot; A*: its last search's).
+Planner::Cost Planner::edge(std::int32_t to, int direction) const { return step_cost(direction, cost_seen(to)); }
 
 Planner::Key Planner::key_of(std::int32_t cell) const {
   const std::size_t c = static_cast<std::size_t>(cell);
-  const double m = std::min(g_[c], rhs_[c]);
-  if (m == kInfinity) return {kInfinity, kInfinity};
-  return {m + heuristic(start_, cell) + km_, m};
+  const Cost m = std::min(g_[c], rhs_[c]);
+  if (m >= kNever) return {kNever, kNever};
+  return {add(add(m, heuristic(start_, cell)), km_), m};
 }
 
 void Planner::initialise() {
-  std::fill(g_.begin(), g_.end(), kInfinity);
-  std::fill(rhs_.begin(), rhs_.end(), kInfinity);
-  for (std::size_t c = 0; c < cost_.size(); ++c) cost_[c] = grid_->cost(static_cast<std::int32_t>(c));
+  std::fill(g_.begin(), g_.end(), kNever);
+  std::fill(rhs_.begin(), rhs_.end(), kNever);
+  for (std::size_t c = 0; c < cost_.size(); ++c) cost_[c] = units(grid_->cost(static_cast<std::int32_t>(c)));
   open_.clear();
-  km_ = 0.0;
+  km_ = 0;
   last_start_ = -1;
   if (start_ < 0) start_ = goals_.empty() ? 0 : goals_.front();
   for (std::int32_t goal : goals_) {
-    rhs_[static_cast<std::size_t>(goal)] = 0.0;
+    rhs_[static_cast<std::size_t>(goal)] = 0;
     open_.push(goal, key_of(goal));
   }
 }
 
-double Planner::best_successor(std::int32_t cell) const {
+Planner::Cost Planner::best_successor(std::int32_t cell) const {
   const int x = cell % width_, y = cell / width_;
-  double best = kInfinity;
+  Cost best = kNever;
   for (int k = 0; k < 8; ++k) {
     const int nx = x + kDx[k], ny = y + kDy[k];
     if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
     const std::int32_t n = ny * width_ + nx;
-    best = std::min(best, edge(cell, n, k) + g_[static_cast<std::size_t>(n)]);
+    best = std::min(best, add(edge(n, k), g_[static_cast<std::size_t>(n)]));
   }
   return best;
 }
@@ -95,6 +118,8 @@ void Planner::update_vertex(std::int32_t cell) {
 
 void Planner::compute_shortest_path() {
   const std::size_t s = static_cast<std::size_t>(start_);
+  // Costs are whole numbers (kUnit per cell side): keys compare exactly, so the stop is the
+  // paper's, and a cell whose key ties with the start's is decided by g, never by rounding.
   while (!open_.empty() && (open_.top_key() < key_of(start_) || rhs_[s] > g_[s])) {
     const std::int32_t u = open_.top();
     const std::size_t ui = static_cast<std::size_t>(u);
@@ -112,18 +137,18 @@ void Planner::compute_shortest_path() {
         if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
         const std::int32_t n = ny * width_ + nx;
         const std::size_t ni = static_cast<std::size_t>(n);
-        if (!grid_->in_goal(n)) rhs_[ni] = std::min(rhs_[ni], edge(n, u, k) + g_[ui]);
+        if (!grid_->in_goal(n)) rhs_[ni] = std::min(rhs_[ni], add(edge(u, k), g_[ui]));
         update_vertex(n);
       }
     } else {
-      const double g_old = g_[ui];
-      g_[ui] = kInfinity;
+      const Cost g_old = g_[ui];
+      g_[ui] = kNever;
       for (int k = 0; k < 8; ++k) {
         const int nx = x - kDx[k], ny = y - kDy[k];
         if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
         const std::int32_t n = ny * width_ + nx;
         const std::size_t ni = static_cast<std::size_t>(n);
-        if (rhs_[ni] == edge(n, u, k) + g_old && !grid_->in_goal(n)) rhs_[ni] = best_successor(n);
+        if (rhs_[ni] == add(edge(u, k), g_old) && !grid_->in_goal(n)) rhs_[ni] = best_successor(n);
         update_vertex(n);
       }
       update_vertex(u);
@@ -135,8 +160,8 @@ bool Planner::apply_changes(std::span<const std::int32_t> cells) {
   bool any = false;
   for (std::int32_t v : cells) {
     const std::size_t vi = static_cast<std::size_t>(v);
-    const float now = grid_->cost(v);
-    const float before = cost_[vi];
+    const std::int32_t now = units(grid_->cost(v));
+    const std::int32_t before = cost_[vi];
     if (now == before) continue;
     any = true;
     cost_[vi] = now;
@@ -147,11 +172,11 @@ bool Planner::apply_changes(std::span<const std::int32_t> cells) {
       const std::int32_t n = ny * width_ + nx;
       if (grid_->in_goal(n)) continue;
       const std::size_t ni = static_cast<std::size_t>(n);
-      const double c_old = kLength[k] * static_cast<double>(before);
-      const double c_new = kLength[k] * static_cast<double>(now);
+      const Cost c_old = step_cost(k, before);
+      const Cost c_new = step_cost(k, now);
       if (c_old > c_new)
-        rhs_[ni] = std::min(rhs_[ni], c_new + g_[vi]);
-      else if (rhs_[ni] == c_old + g_[vi])
+        rhs_[ni] = std::min(rhs_[ni], add(c_new, g_[vi]));
+      else if (rhs_[ni] == add(c_old, g_[vi]))
         rhs_[ni] = best_successor(n);
       update_vertex(n);
     }
@@ -162,11 +187,8 @@ bool Planner::apply_changes(std::span<const std::int32_t> cells) {
 std::int32_t Planner::planning_start(Point robot) const {
   const std::int32_t cell = grid_->cell_of(robot);
   if (cell < 0) return -1;
-  auto open = [&](std::int32_t c) {
-    const float cost =
-        spec_.algorithm == PlannerAlgorithm::DStarLite ? cost_[static_cast<std::size_t>(c)] : grid_->cost(c);
-    return cost != kBlocked;
-  };
+  // The map as the planner saw it at its last plan; the grid's own costs before the first.
+  auto open = [&](std::int32_t c) { return initialised_ ? cost_seen(c) != kBlockedUnits : !grid_->blocked(c); };
   if (open(cell)) return cell;
   // Out of a blocked cell: the nearest open cell within the inflation (and two cells more).
   const int reach = static_cast<int>(std::ceil(grid_->inflation() / grid_->resolution())) + 2;
@@ -186,23 +208,22 @@ std::int32_t Planner::planning_start(Point robot) const {
     }
   return best;
 }
-
 bool Planner::astar(std::int32_t start) {
   // Heuristic: octile distance to the target cell less the goal disc's largest octile radius
   // (admissible and consistent: the octile distance is a metric, every cost per cell >= 1).
   const std::int32_t target_cell = grid_->cell_of(target_);
-  double reach = 0.0;
+  Cost reach = 0;
   if (target_cell >= 0)
     for (std::int32_t goal : goals_) reach = std::max(reach, heuristic(goal, target_cell));
-  auto h = [&](std::int32_t c) {
-    return target_cell < 0 ? 0.0 : std::max(0.0, heuristic(c, target_cell) - reach);
+  auto h = [&](std::int32_t c) -> Cost {
+    return target_cell < 0 ? 0 : std::max<Cost>(0, heuristic(c, target_cell) - reach);
   };
-  std::fill(g_.begin(), g_.end(), kInfinity);
-  std::fill(closed_.begin(), closed_.end(), 0);
+  std::fill(g_.begin(), g_.end(), kNever);
+  std::fill(closed_.begin(), closed_.end(), std::uint8_t{0});
   open_.clear();
-  g_[static_cast<std::size_t>(start)] = 0.0;
+  g_[static_cast<std::size_t>(start)] = 0;
   parent_[static_cast<std::size_t>(start)] = -1;
-  open_.push(start, {h(start), 0.0});
+  open_.push(start, {h(start), 0});
   std::int32_t reached = -1;
   while (!open_.empty()) {
     const std::int32_t u = open_.pop();
@@ -220,9 +241,9 @@ bool Planner::astar(std::int32_t start) {
       const std::int32_t n = ny * width_ + nx;
       const std::size_t ni = static_cast<std::size_t>(n);
       if (closed_[ni]) continue;
-      const double c = edge(u, n, k);
-      if (c == kInfinity) continue;
-      const double candidate = g_[ui] + c;
+      const Cost c = edge(n, k);
+      if (c >= kNever) continue;
+      const Cost candidate = g_[ui] + c;
       if (candidate < g_[ni]) {
         g_[ni] = candidate;
         parent_[ni] = u;
@@ -230,12 +251,12 @@ bool Planner::astar(std::int32_t start) {
       }
     }
   }
-  for (std::int32_t c : path_) on_path_[static_cast<std::size_t>(c)] = 0;
-  path_.clear();
+  drop_path();
   if (reached < 0) return false;
   for (std::int32_t c = reached; c >= 0; c = parent_[static_cast<std::size_t>(c)]) path_.push_back(c);
   std::reverse(path_.begin(), path_.end());
   for (std::int32_t c : path_) on_path_[static_cast<std::size_t>(c)] = 1;
+  astar_cost_of_path_ = g_[static_cast<std::size_t>(reached)];
   return true;
 }
 
@@ -244,55 +265,57 @@ double Planner::fresh_astar_cost(Point from) {
     closed_.assign(grid_->cell_count(), 0);
     parent_.assign(grid_->cell_count(), -1);
   }
-  // A* on the grid's costs now, with its own arrays' worth of state: save and restore D* Lite's.
+  astar_cost_.resize(grid_->cell_count());
+  for (std::size_t c = 0; c < astar_cost_.size(); ++c) astar_cost_[c] = units(grid_->cost(static_cast<std::int32_t>(c)));
+  // A* with its own state: save and restore D* Lite's.
   const PlannerAlgorithm algorithm = spec_.algorithm;
-  std::vector<double> saved_g = g_;
+  std::vector<Cost> saved_g = g_;
   std::vector<std::int32_t> saved_path = path_;
+  const Cost saved_cost = astar_cost_of_path_;
   spec_.algorithm = PlannerAlgorithm::AStar;
   const std::int32_t start = planning_start(from);
   double result = kInfinity;
-  if (start >= 0 && astar(start)) result = g_[static_cast<std::size_t>(path_.back())] * grid_->resolution();
+  if (start >= 0 && astar(start)) result = static_cast<double>(astar_cost_of_path_) / kUnit * grid_->resolution();
   spec_.algorithm = algorithm;
   g_ = std::move(saved_g);
-  for (std::int32_t c : path_) on_path_[static_cast<std::size_t>(c)] = 0;
+  drop_path();
   path_ = std::move(saved_path);
   for (std::int32_t c : path_) on_path_[static_cast<std::size_t>(c)] = 1;
+  astar_cost_of_path_ = saved_cost;
   open_.clear();
   if (algorithm == PlannerAlgorithm::DStarLite) fresh_ = true;  // its open list is gone: start again
   return result;
 }
 
-void Planner::extract_path(std::int32_t start) {
+void Planner::drop_path() {
   for (std::int32_t c : path_) on_path_[static_cast<std::size_t>(c)] = 0;
   path_.clear();
+}
+
+void Planner::extract_path(std::int32_t start) {
+  drop_path();
   std::int32_t cell = start;
   path_.push_back(cell);
   const std::size_t limit = grid_->cell_count();
   while (!grid_->in_goal(cell) && path_.size() < limit) {
     const int x = cell % width_, y = cell / width_;
     std::int32_t next = -1;
-    double best = kInfinity;
+    Cost best = kNever;
     for (int k = 0; k < 8; ++k) {
       const int nx = x + kDx[k], ny = y + kDy[k];
       if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
       const std::int32_t n = ny * width_ + nx;
-      const double candidate = edge(cell, n, k) + g_[static_cast<std::size_t>(n)];
+      const Cost candidate = add(edge(n, k), g_[static_cast<std::size_t>(n)]);
       if (candidate < best) {
         best = candidate;
         next = n;
       }
     }
-    if (next < 0 || best == kInfinity) break;
+    if (next < 0 || best >= kNever) break;
     cell = next;
     path_.push_back(cell);
   }
   for (std::int32_t c : path_) on_path_[static_cast<std::size_t>(c)] = 1;
-}
-
-bool Planner::path_touched(std::span<const std::int32_t> cells) const {
-  for (std::int32_t c : cells)
-    if (on_path_[static_cast<std::size_t>(c)]) return true;
-  return false;
 }
 
 bool Planner::line_of_sight(Point from, Point to) const {
@@ -310,7 +333,6 @@ bool Planner::line_of_sight(Point from, Point to) const {
   }
   return true;
 }
-
 void Planner::choose_subgoal(Point robot) {
   path_length_ = 0.0;
   if (!has_path_ || path_.empty()) {
@@ -356,69 +378,121 @@ void Planner::choose_subgoal(Point robot) {
   }
 }
 
-double Planner::path_cost() const {
-  if (!has_path_ || path_.empty()) return kInfinity;
-  if (spec_.algorithm == PlannerAlgorithm::DStarLite)
-    return g_[static_cast<std::size_t>(path_.front())] * grid_->resolution();
-  return g_[static_cast<std::size_t>(path_.back())] * grid_->resolution();
+std::size_t Planner::broken_invariants() const {
+  std::size_t broken = 0;
+  for (std::size_t c = 0; c < g_.size(); ++c) {
+    const std::int32_t cell = static_cast<std::int32_t>(c);
+    if (cost_[c] != units(grid_->cost(cell))) ++broken;
+    const Cost expected = grid_->in_goal(cell) ? 0 : best_successor(cell);
+    if (rhs_[c] != expected) ++broken;
+    if (g_[c] != rhs_[c] && !open_.contains(cell)) ++broken;
+  }
+  return broken;
 }
 
-bool Planner::update(Point robot) {
-  const std::span<const std::int32_t> changes = grid_->changed_costs();
+double Planner::path_cost() const {
+  if (!has_path_ || path_.empty()) return kInfinity;
+  const Cost cost =
+      spec_.algorithm == PlannerAlgorithm::DStarLite ? rhs_[static_cast<std::size_t>(path_.front())] : astar_cost_of_path_;
+  return static_cast<double>(cost) / kUnit * grid_->resolution();
+}
+
+void Planner::collect_changes() {
+  for (std::int32_t cell : grid_->changed_costs()) {
+    const std::size_t c = static_cast<std::size_t>(cell);
+    if (pending_flag_[c]) continue;
+    pending_flag_[c] = 1;
+    pending_.push_back(cell);
+  }
+}
+
+void Planner::clear_pending() {
+  for (std::int32_t cell : pending_) pending_flag_[static_cast<std::size_t>(cell)] = 0;
+  pending_.clear();
+}
+
+// Whether a change waiting to be planned with blocks the current path (a wall seen on it, or
+// so near that its inflation covers it). Costs that merely rose wait for the next plan.
+bool Planner::pending_blocks_path() const {
+  for (std::int32_t cell : pending_) {
+    const std::size_t c = static_cast<std::size_t>(cell);
+    if (on_path_[c] && grid_->blocked(cell) && cost_seen(cell) != kBlockedUnits) return true;
+  }
+  return false;
+}
+
+// The path from the robot's planning start on: the cells before it dropped. False when the start
+// is not on the path (the robot left it).
+bool Planner::follow(std::int32_t start) {
+  if (!has_path_ || path_.empty() || !on_path_[static_cast<std::size_t>(start)]) return false;
+  const auto at = std::find(path_.begin(), path_.end(), start);
+  if (at == path_.end()) return false;
+  for (auto it = path_.begin(); it != at; ++it) on_path_[static_cast<std::size_t>(*it)] = 0;
+  path_.erase(path_.begin(), at);
+  return true;
+}
+
+bool Planner::update(Point robot, bool replan_due) {
+  collect_changes();
+  const bool fresh = fresh_ || !initialised_;
+  const std::int32_t start = planning_start(robot);
+  if (start < 0) {
+    has_path_ = false;
+    status_ = Status::NoStart;
+    drop_path();
+    subgoal_ = target_;
+    return false;
+  }
+  // Between replans the robot follows the path it has, unless the map blocked that path, it
+  // left the path, or it has none and the map changed.
+  const bool replan = fresh || replan_due || pending_blocks_path() || (!has_path_ && !pending_.empty()) ||
+                      (has_path_ && !on_path_[static_cast<std::size_t>(start)]);
+  if (!replan) {
+    follow(start);
+    choose_subgoal(robot);
+    status_ = has_path_ ? Status::Path : Status::NoPath;
+    return has_path_;
+  }
+
   if (spec_.algorithm == PlannerAlgorithm::DStarLite) {
     bool changed = false;
-    if (fresh_ || !initialised_) {
-      start_ = planning_start(robot);
+    if (fresh) {
+      start_ = start;
       initialise();
       initialised_ = true;
       fresh_ = false;
       changed = true;
-    } else if (!changes.empty()) {
-      changed = apply_changes(changes);
+    } else if (!pending_.empty()) {
+      changed = apply_changes(pending_);
     }
-    const std::int32_t start = planning_start(robot);
-    if (start < 0) {
-      has_path_ = false;
-      subgoal_ = target_;
-      return false;
-    }
-    if (last_start_ >= 0 && start != last_start_) km_ += heuristic(last_start_, start);
+    clear_pending();
+    if (last_start_ >= 0 && start != last_start_) km_ = add(km_, heuristic(last_start_, start));
     last_start_ = start;
     start_ = start;
     const long before = expansions_;
     compute_shortest_path();
     if (changed && expansions_ > before) ++replans_;
-    has_path_ = g_[static_cast<std::size_t>(start)] < kInfinity;
-    if (has_path_) extract_path(start);
-    choose_subgoal(robot);
-    return has_path_;
-  }
-
-  // A*: searched again when the map changed on the path, when there is none and the map
-  // changed, or when the robot left the path.
-  const std::int32_t start = planning_start(robot);
-  if (start < 0) {
-    has_path_ = false;
-    subgoal_ = target_;
-    return false;
-  }
-  bool search = fresh_ || !initialised_ || path_touched(changes) || (!has_path_ && !changes.empty());
-  if (!search && has_path_) {
-    const auto at = std::find(path_.begin(), path_.end(), start);
-    if (at == path_.end()) {
-      search = true;
-    } else if (at != path_.begin()) {
-      for (auto it = path_.begin(); it != at; ++it) on_path_[static_cast<std::size_t>(*it)] = 0;
-      path_.erase(path_.begin(), at);
+    // The search may stop with the start itself overconsistent (g > rhs, Koenig & Likhachev's
+    // termination): its cost is rhs, and its successors, which the path follows, are consistent.
+    has_path_ = rhs_[static_cast<std::size_t>(start)] < kNever;
+    if (has_path_)
+      extract_path(start);
+    else
+      drop_path();
+  } else {
+    // A*: searched again on the map as it is now, when it changed, the path is gone or left.
+    const bool search = fresh || !pending_.empty() || !has_path_ || !follow(start);
+    clear_pending();
+    if (search) {
+      initialised_ = true;
+      fresh_ = false;
+      for (std::size_t c = 0; c < astar_cost_.size(); ++c) astar_cost_[c] = units(grid_->cost(static_cast<std::int32_t>(c)));
+      has_path_ = astar(start);
+      ++replans_;
     }
   }
-  if (search) {
-    initialised_ = true;
-    fresh_ = false;
-    has_path_ = astar(start);
-    ++replans_;
-  }
   choose_subgoal(robot);
+  status_ = has_path_ ? Status::Path : Status::NoPath;
   return has_path_;
 }
 

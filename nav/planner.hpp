@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -32,16 +33,28 @@ namespace fuzzynav::nav {
 
 class Planner {
  public:
+  // Path costs are whole numbers: kUnit per cell side (a diagonal 1.4142 kUnit) times the cells'
+  // costs, rounded, so that D* Lite's keys compare exactly (no tie decided by rounding).
+  using Cost = std::int64_t;
+  static constexpr Cost kUnit = 10000;
+  static constexpr Cost kNever = std::numeric_limits<Cost>::max() / 4;  // no path
+
   // The goal region must already be set on the grid (OccupancyGrid::set_goal_region).
   Planner(const OccupancyGrid& grid, const PlannerSpec& spec, Point target);
 
   // One planning step with the robot at `robot`: takes in the cost changes of the grid's last
-  // commit(), repairs (or redoes) the plan and extracts the path and the sub-goal. Returns
-  // whether a path exists.
-  bool update(Point robot);
+  // commit(). With `replan_due`, or when a change blocks the current path (a cell of it
+  // became blocked), when the robot left the path, or when there is no path and the map changed,
+  // it repairs (or redoes) the plan and extracts the path; otherwise it keeps the changes for
+  // the next plan and follows the path it has. Then the sub-goal. Returns whether a path exists.
+  bool update(Point robot, bool replan_due = true);
   // The next update() plans afresh (the recovery's "replan"), whatever changed.
   void request_fresh_plan() { fresh_ = true; }
 
+  // What the last update found: a path; no path to the goal in the known map; or no cell to
+  // plan from (the robot outside the map, or in a passage its inflation closes).
+  enum class Status { Path, NoPath, NoStart };
+  Status status() const { return status_; }
   bool has_path() const { return has_path_; }
   // The sub-goal of the last update (the target without a path).
   Point subgoal() const { return subgoal_; }
@@ -55,52 +68,70 @@ class Planner {
   long expansions() const { return expansions_; }
   const PlannerSpec& spec() const { return spec_; }
 
+  // D* Lite's invariants, for tests: the cells whose rhs is not the best of its successors' g plus
+  // the edge (goal cells: 0), or whose g differs from rhs without being in the open list, and
+  // the cells whose cost as the search sees it differs from the grid's. 0 when sound.
+  std::size_t broken_invariants() const;
+
   // A fresh A* search on the grid as it is now, from `from` to the goal disc: the cost of the
   // best path (infinity when there is none). For tests (it allocates; D* Lite plans afresh after).
   double fresh_astar_cost(Point from);
 
  private:
   struct Key {
-    double k1 = 0.0;
-    double k2 = 0.0;
+    Cost k1 = 0;
+    Cost k2 = 0;
     friend bool operator<(const Key& a, const Key& b) { return a.k1 < b.k1 || (a.k1 == b.k1 && a.k2 < b.k2); }
   };
 
   std::int32_t planning_start(Point robot) const;
-  double heuristic(std::int32_t a, std::int32_t b) const;
-  double edge(std::int32_t from, std::int32_t to, int direction) const;
+  Cost heuristic(std::int32_t a, std::int32_t b) const;
+  static constexpr std::int32_t kBlockedUnits = -1;
+  static std::int32_t units(float cost);  // a cell's cost per side step, in kUnit (kBlockedUnits)
+  static Cost step_cost(int direction, std::int32_t cell_units);
+  Cost edge(std::int32_t to, int direction) const;
   Key key_of(std::int32_t cell) const;
   void initialise();
   void update_vertex(std::int32_t cell);
-  double best_successor(std::int32_t cell) const;
+  Cost best_successor(std::int32_t cell) const;
   void compute_shortest_path();
   bool apply_changes(std::span<const std::int32_t> cells);  // whether a cost changed
+  void collect_changes();
+  void clear_pending();
+  bool pending_blocks_path() const;
+  std::int32_t cost_seen(std::int32_t cell) const;  // the cost as the last plan saw it, in units
+  bool follow(std::int32_t start);
+  void drop_path();
   bool astar(std::int32_t start);
   void extract_path(std::int32_t start);
   void choose_subgoal(Point robot);
   bool line_of_sight(Point from, Point to) const;
-  bool path_touched(std::span<const std::int32_t> cells) const;
 
   const OccupancyGrid* grid_;
   PlannerSpec spec_;
   Point target_;
   int width_;
   int height_;
-  std::vector<double> g_;
-  std::vector<double> rhs_;
-  std::vector<float> cost_;  // the costs this search has seen
+  std::vector<Cost> g_;
+  std::vector<Cost> rhs_;
+  std::vector<std::int32_t> cost_;        // the costs D* Lite's search has seen, in units
+  std::vector<std::int32_t> astar_cost_;  // the costs of A*'s last search
+  std::vector<std::uint8_t> pending_flag_;
+  std::vector<std::int32_t> pending_;  // cells whose cost changed since the last plan
   detail::IndexedHeap<Key> open_;
   std::vector<std::uint8_t> closed_;  // A*
   std::vector<std::int32_t> parent_;  // A*
   std::vector<std::uint8_t> on_path_;
   std::vector<std::int32_t> path_;
   std::vector<std::int32_t> goals_;
-  double km_ = 0.0;
+  Cost km_ = 0;
+  Cost astar_cost_of_path_ = kNever;
   std::int32_t last_start_ = -1;
   std::int32_t start_ = -1;
   bool initialised_ = false;
   bool fresh_ = true;
   bool has_path_ = false;
+  Status status_ = Status::NoPath;
   Point subgoal_;
   double path_length_ = 0.0;
   long replans_ = 0;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -49,8 +50,11 @@ std::string_view name_of(NavMode mode) {
 // The recovery machine's memory: where the robot was over the last window, and the current
 // manoeuvre.
 struct NavigatorState::Recovery {
-  std::vector<Point> ring;  // positions, one per navigation step, over the window
-  std::size_t count = 0;    // positions recorded since the ring was last cleared
+  std::vector<Point> ring;     // positions, one per navigation step, over the window
+  std::vector<double> turned;  // |heading change| of each of those steps
+  double turned_sum = 0.0;     // over the window
+  double last_heading = 0.0;
+  std::size_t count = 0;  // positions recorded since the ring was last cleared
   int attempts = 0;
   double since = 0.0;  // when the current state began
   Point from;          // where it began
@@ -103,6 +107,7 @@ NavigatorState::NavigatorState(const Navigator& navigator, std::unique_ptr<fuzzy
     const double period = context.navigation_period > 0.0 ? context.navigation_period : 0.05;
     const std::size_t steps = static_cast<std::size_t>(std::ceil(spec.recovery.window / period - 1e-9)) + 1;
     recovery_->ring.assign(std::max<std::size_t>(steps, 2), Point{});
+    recovery_->turned.assign(recovery_->ring.size(), 0.0);
   }
 }
 
@@ -118,7 +123,10 @@ bool NavigatorState::scan_due(double time) const { return scanner() && time >= n
 
 NavigatorStats NavigatorState::stats() const {
   NavigatorStats s = stats_;
-  if (planner_) s.replans = planner_->replans();
+  if (planner_) {
+    s.replans = planner_->replans();
+    s.expansions = planner_->expansions();
+  }
   if (map_) s.map_cells_known = map_->known_cells();
   return s;
 }
@@ -145,7 +153,9 @@ void NavigatorState::update_layers(const Observation& o) {
   }
   if (planner_) {
     const double start = thread_cpu_seconds();
-    planner_->update(o.pose.position());
+    const bool due = o.time >= next_plan_ - 1e-9;
+    if (due) next_plan_ = o.time + navigator_->spec.planner.replan_period;
+    planner_->update(o.pose.position(), due);
     stats_.planning_cpu_s += thread_cpu_seconds() - start;
   }
 }
@@ -194,9 +204,9 @@ void NavigatorState::recover(const Observation& o) {
 
   // No path in the known map: look around (turn on the spot where there is room), and give up
   // after `unreachable_after`.
-  if (planner_) {
+  if (planner_ && planner_->status() != Planner::Status::NoStart) {
     double& since = no_path_since_;
-    if (!planner_->has_path()) {
+    if (planner_->status() == Planner::Status::NoPath) {
       if (since < 0.0) since = o.time;
       if (o.time - since >= spec.planner.unreachable_after - 1e-9) {
         mode_ = NavMode::Unreachable;
@@ -214,14 +224,27 @@ void NavigatorState::recover(const Observation& o) {
   if (!recovery_) return;
   const RecoverySpec& rs = spec.recovery;
   Recovery& r = *recovery_;
-  auto restart_window = [&] { r.count = 0; };
+  auto restart_window = [&] {
+    r.count = 0;
+    r.turned_sum = 0.0;
+    std::fill(r.turned.begin(), r.turned.end(), 0.0);
+  };
   switch (mode_) {
     case NavMode::Track: {
-      r.ring[r.count % r.ring.size()] = here;
+      // Progress: over the window the robot moved at least min_progress, or it was turning (by
+      // more than a quarter turn: a robot turning round towards its path is not stuck).
+      const std::size_t slot = r.count % r.ring.size();
+      const double turned = r.count > 0 ? std::abs(wrap_angle(o.pose.heading - r.last_heading)) : 0.0;
+      r.turned_sum += turned - r.turned[slot];
+      r.turned[slot] = turned;
+      r.ring[slot] = here;
+      r.last_heading = o.pose.heading;
       ++r.count;
       if (r.count < r.ring.size()) return;
       const Point before = r.ring[r.count % r.ring.size()];  // the oldest: a window ago
-      if (distance(here, before) >= rs.min_progress || r.attempts >= rs.max_attempts) return;
+      constexpr double kTurning = 0.5 * std::numbers::pi;
+      if (distance(here, before) >= rs.min_progress || r.turned_sum > kTurning || r.attempts >= rs.max_attempts)
+        return;
       ++r.attempts;
       ++stats_.recoveries;
       mode_ = NavMode::Backoff;
@@ -254,6 +277,7 @@ void NavigatorState::recover(const Observation& o) {
         mode_ = NavMode::Track;
         restart_window();
         r.ring[0] = here;
+        r.last_heading = o.pose.heading;
         r.count = 1;
         return;
       }

@@ -67,6 +67,7 @@ struct RunContext {
 
 struct NavigatorStats {
   long replans = 0;             // plans made or repaired because the map changed
+  long expansions = 0;          // cells the planner expanded, over all its searches
   long recoveries = 0;          // recovery attempts started
   double planning_cpu_s = 0.0;  // CPU time in the planner (not deterministic)
   double mapping_cpu_s = 0.0;   // CPU time updating the map (not deterministic)
@@ -136,7 +137,8 @@ class NavigatorState {
   Point goal_;
   double time_ = 0.0;
   double next_scan_ = 0.0;
-  double no_path_since_ = -1.0;  // when the planner last lost its path (-1: it has one)
+  double no_path_since_ = -1.0;
+  double next_plan_ = 0.0;  // when the planner last lost its path (-1: it has one)
 
   std::unique_ptr<OccupancyGrid> map_;
   std::unique_ptr<Planner> planner_;

@@ -116,17 +116,18 @@ Scanner::Scanner(const World& world, const nav::ScannerSpec& spec)
     first_ = -0.5 * spec.fov;
   }
   for (int i = 0; i < n; ++i) angles_.push_back(n == 1 && !full_circle_ ? 0.0 : first_ + spacing_ * i);
+  for (double angle : angles_) directions_.push_back(unit_vector(angle));
 }
 
 // The rays whose body-frame angle lies in [start, start + extent] (world-relative angles turned
 // by the heading), each intersected with the primitive.
-void Scanner::cover(double start_angle, double extent, Vec2 origin, double heading, std::uint32_t primitive,
-                    std::span<nav::RayReading> out) {
+void Scanner::cover(double start_angle, double extent, Vec2 origin, double heading, double ch, double sh,
+                    std::uint32_t primitive, std::span<nav::RayReading> out) {
   const int n = static_cast<int>(angles_.size());
   const double body = wrap_angle(start_angle - heading);  // (-pi, pi]
   auto test = [&](int index) {
-    const double angle = angles_[static_cast<std::size_t>(index)] + heading;
-    const Vec2 direction{std::cos(angle), std::sin(angle)};
+    const Vec2 body_direction = directions_[static_cast<std::size_t>(index)];
+    const Vec2 direction{ch * body_direction.x - sh * body_direction.y, sh * body_direction.x + ch * body_direction.y};
     nav::RayReading& r = out[static_cast<std::size_t>(index)];
     const double reach = r.hit ? r.range : spec_.range;
     const std::uint32_t one[1] = {primitive};
@@ -159,6 +160,7 @@ void Scanner::read(const Pose2& pose, std::span<nav::RayReading> out, Random* no
   const std::size_t n = angles_.size();
   for (std::size_t i = 0; i < n; ++i) out[i] = {angles_[i], spec_.range, false};
   const Vec2 origin = pose.position();
+  const double ch = std::cos(pose.heading), sh = std::sin(pose.heading);
   const std::span<const std::uint32_t> candidates = local_.near(origin);
   const std::span<const Segment> segments = world_->segments();
   const std::span<const Circle> circles = world_->circles();
@@ -174,20 +176,20 @@ void Scanner::read(const Pose2& pose, std::span<nav::RayReading> out, Random* no
       const double angle_a = std::atan2(a.y, a.x), angle_b = std::atan2(b.y, b.x);
       const double sweep = wrap_angle(angle_b - angle_a);  // the shorter way round (< pi off the line)
       if (sweep >= 0.0)
-        cover(angle_a, sweep, origin, pose.heading, index, out);
+        cover(angle_a, sweep, origin, pose.heading, ch, sh, index, out);
       else
-        cover(angle_b, -sweep, origin, pose.heading, index, out);
+        cover(angle_b, -sweep, origin, pose.heading, ch, sh, index, out);
     } else {
       const Circle& c = circles[index - segments.size()];
       const Vec2 to = c.center - origin;
       const double d = length(to);
       if (d - c.radius > spec_.range) continue;
       if (d <= c.radius) {  // inside the circle: every ray meets its outline
-        cover(pose.heading - std::numbers::pi, 2.0 * std::numbers::pi, origin, pose.heading, index, out);
+        cover(pose.heading - std::numbers::pi, 2.0 * std::numbers::pi, origin, pose.heading, ch, sh, index, out);
         continue;
       }
       const double half = std::asin(std::min(1.0, c.radius / d));
-      cover(std::atan2(to.y, to.x) - half, 2.0 * half, origin, pose.heading, index, out);
+      cover(std::atan2(to.y, to.x) - half, 2.0 * half, origin, pose.heading, ch, sh, index, out);
     }
   }
   if (noise != nullptr && spec_.noise_sigma > 0.0)

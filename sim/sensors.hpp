@@ -97,12 +97,15 @@ class Scanner {
   void read(const Pose2& pose, std::span<nav::RayReading> out, Random* noise);
 
  private:
-  void cover(double start_angle, double extent, Vec2 origin, double heading, std::uint32_t primitive,
-             std::span<nav::RayReading> out);
+  // The rays whose body angle lies in [start_angle, start_angle + extent] - heading (world
+  // angles; ch, sh: the heading's cosine and sine), each intersected with the primitive.
+  void cover(double start_angle, double extent, Vec2 origin, double heading, double ch, double sh,
+             std::uint32_t primitive, std::span<nav::RayReading> out);
 
   const World* world_;
   nav::ScannerSpec spec_;
   std::vector<double> angles_;
+  std::vector<Vec2> directions_;  // unit vectors of angles_, body frame
   bool full_circle_ = false;
   double first_ = 0.0;    // body angle of ray 0
   double spacing_ = 0.0;  // between rays
