@@ -1,4 +1,4 @@
-// fuzzynav convert IN OUT: converts a rulebase between FLL, JSON and .fis (formats from the
+// fuzzynav convert IN OUT: converts a rulebase between FLL, JSON, .fis and FCL (formats from the
 // extensions). A conversion the output format cannot express exactly is refused, naming what
 // would be lost; the output is written to a temporary file and renamed, so a failed run leaves
 // no partial file and an existing OUT untouched.
@@ -24,7 +24,7 @@ dsl::Format format_of(const std::string& file) {
   const auto format = dsl::format_from_extension(file);
   if (!format)
     throw UsageError{"cannot tell the format of '" + file +
-                     "' from its extension (expected .fll, .json or .fis)"};
+                     "' from its extension (expected .fll, .json, .fis or .fcl)"};
   return *format;
 }
 
@@ -61,8 +61,8 @@ int convert(const ConvertOptions& options) {
 
 Runner setup_convert(CLI::App& sub) {
   auto options = std::make_shared<ConvertOptions>();
-  sub.add_option("IN", options->input, "Rulebase to read (.fll, .json, .fis)")->required();
-  sub.add_option("OUT", options->output, "Rulebase to write (.fll, .json, .fis)")->required();
+  sub.add_option("IN", options->input, "Rulebase to read (.fll, .json, .fis, .fcl)")->required();
+  sub.add_option("OUT", options->output, "Rulebase to write (.fll, .json, .fis, .fcl)")->required();
   sub.footer(
       "The formats come from the extensions. Exit status: 0 converted, 1 invalid input or a lossy "
       "conversion (nothing written), 2 usage error.");
@@ -70,8 +70,8 @@ Runner setup_convert(CLI::App& sub) {
 }
 
 const CommandRegistration registration{Command{
-    "convert", "Convert a rulebase between FLL, JSON and .fis (refuses what the target cannot express)", 11,
-    setup_convert}};
+    "convert", "Convert a rulebase between FLL, JSON, .fis and FCL (refuses what the target cannot express)",
+    11, setup_convert}};
 
 }  // namespace
 }  // namespace fuzzynav::app

@@ -7,6 +7,9 @@ fuzzynav_add_module(dsl
     rulebase.cpp
     detail/compile.cpp
     detail/error_handler.cpp
+    detail/fcl.cpp
+    detail/fcl_reader.cpp
+    detail/fcl_writer.cpp
     detail/fis.cpp
     detail/fis_mapping.cpp
     detail/fis_reader.cpp

@@ -24,6 +24,7 @@ std::optional<Format> format_from_extension(const std::filesystem::path& path) {
   if (extension == ".fll") return Format::Fll;
   if (extension == ".json") return Format::Json;
   if (extension == ".fis") return Format::Fis;
+  if (extension == ".fcl") return Format::Fcl;
   return std::nullopt;
 }
 
@@ -35,6 +36,8 @@ std::string_view extension_of(Format format) {
       return ".json";
     case Format::Fis:
       return ".fis";
+    case Format::Fcl:
+      return ".fcl";
   }
   return "";
 }
@@ -47,6 +50,8 @@ std::string_view name_of(Format format) {
       return "JSON";
     case Format::Fis:
       return "FIS";
+    case Format::Fcl:
+      return "FCL";
   }
   return "";
 }
@@ -99,7 +104,7 @@ LoadResult load_rulebase(const std::filesystem::path& path) {
   const auto format = format_from_extension(path);
   if (!format)
     return failure(path.string(), "unknown rulebase format '" + path.extension().string() +
-                                      "' (expected a .fll, .json or .fis file)");
+                                      "' (expected a .fll, .json, .fis or .fcl file)");
   return load_rulebase(path, *format);
 }
 
@@ -162,6 +167,9 @@ LoadResult parse_rulebase(std::string_view text, Format format, std::string_view
       case Format::Fis:
         result.model = detail::read_fis(source, diagnostics);
         break;
+      case Format::Fcl:
+        result.model = detail::read_fcl(source, diagnostics);
+        break;
     }
   }
   if (result.model && !diagnostics.has_errors()) check_limits(*result.model, diagnostics);
@@ -178,6 +186,8 @@ WriteResult write_rulebase(const fuzzy::EngineModel& model, Format format) {
       return detail::write_json(model);
     case Format::Fis:
       return detail::write_fis(model);
+    case Format::Fcl:
+      return detail::write_fcl(model);
   }
   return {};
 }

@@ -1,9 +1,11 @@
-// Reading and writing rulebases: FLL (fuzzylite's language), JSON and MATLAB/Octave .fis.
+// Reading and writing rulebases: FLL (fuzzylite's language), JSON, MATLAB/Octave .fis and FCL
+// (IEC 61131-7, as fuzzylite and jFuzzyLogic read it).
 //
 // Every reader turns text into a `fuzzy::EngineModel` or a list of diagnostics
 // (`FILE:LINE:COL: error: MESSAGE`); it never throws on bad input and never returns a partial
 // model. Warnings (what fuzzylite accepts but is suspect) come with a model. The formats are
-// documented in docs/rulebase-fll.md, docs/rulebase-json.md and docs/rulebase-fis.md.
+// documented in docs/rulebase-fll.md, docs/rulebase-json.md, docs/rulebase-fis.md and
+// docs/rulebase-fcl.md.
 //
 // This header is light on purpose: no Boost, no JSON library.
 #pragma once
@@ -21,12 +23,12 @@
 
 namespace fuzzynav::dsl {
 
-enum class Format { Fll, Json, Fis };
+enum class Format { Fll, Json, Fis, Fcl };
 
-// ".fll", ".json", ".fis" (case-insensitive); nullopt for anything else.
+// ".fll", ".json", ".fis", ".fcl" (case-insensitive); nullopt for anything else.
 std::optional<Format> format_from_extension(const std::filesystem::path& path);
-std::string_view extension_of(Format format);  // ".fll", ".json", ".fis"
-std::string_view name_of(Format format);       // "FLL", "JSON", "FIS"
+std::string_view extension_of(Format format);  // ".fll", ".json", ".fis", ".fcl"
+std::string_view name_of(Format format);       // "FLL", "JSON", "FIS", "FCL"
 
 // Limits on what a reader accepts; beyond them it reports one diagnostic instead of working
 // (and, for the error count, stops reporting).

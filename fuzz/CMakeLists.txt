@@ -65,6 +65,8 @@ fuzzynav_fuzz_target(json_rulebase SOURCES fuzz_json_rulebase.cpp DICT dict/json
   SEEDS rulebases/*.json fuzz/seeds/json_rulebase/* tests/dsl/data/errors/*.json tests/dsl/data/valid/*.json)
 fuzzynav_fuzz_target(fis SOURCES fuzz_fis.cpp DICT dict/fis.dict MAX_LEN 16384
   SEEDS fuzz/seeds/fis/* tests/dsl/data/fis/*.fis tests/dsl/data/errors/*.fis)
+fuzzynav_fuzz_target(fcl SOURCES fuzz_fcl.cpp DICT dict/fcl.dict MAX_LEN 16384
+  SEEDS fuzz/seeds/fcl/* tests/dsl/data/fcl/*.fcl tests/dsl/data/errors/*.fcl tests/corpus/fcl/*.fcl)
 fuzzynav_fuzz_target(scenario SOURCES fuzz_scenario.cpp DICT dict/scenario.dict MAX_LEN 16384
   LIBS fuzzynav::sim
   SEEDS scenarios/*.json tests/sim/data/*.json)

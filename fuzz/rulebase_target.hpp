@@ -1,4 +1,4 @@
-// The body of the three rulebase targets (FLL, JSON, .fis): parse, check the diagnostics, run
+// The body of the rulebase targets (FLL, JSON, .fis, FCL): parse, check the diagnostics, run
 // the compiled engine, and convert to every format and back (what `fuzzynav convert` does).
 #pragma once
 
@@ -19,7 +19,7 @@ inline void fuzz_rulebase(const std::uint8_t* data, std::size_t size, dsl::Forma
   if (!loaded.model) return;
   exercise_engine(*loaded.model);
   // A conversion is either refused with a reason or gives text the reader accepts again.
-  for (const dsl::Format target : {dsl::Format::Fll, dsl::Format::Json, dsl::Format::Fis}) {
+  for (const dsl::Format target : {dsl::Format::Fll, dsl::Format::Json, dsl::Format::Fis, dsl::Format::Fcl}) {
     const dsl::WriteResult written = dsl::write_rulebase(*loaded.model, target);
     if (!written.text) {
       FUZZ_CHECK(dsl::has_errors(written.diagnostics));

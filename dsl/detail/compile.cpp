@@ -291,8 +291,11 @@ class Compiler {
             first = other.name.where;
             break;
           }
-        d_.error(t.name.where, "duplicate term name '" + t.name.value + "' in " + kind + " '" + v.name.value +
-                                   "' (first declared at " + place_of(first, d_.source()) + ")");
+        // fuzzylite accepts it, and every rule naming it refers to the first (its lookup by
+        // name); converted MATLAB files have such duplicates (juggler.fis). Read as fuzzylite does.
+        d_.warning(t.name.where, "duplicate term name '" + t.name.value + "' in " + kind + " '" +
+                                     v.name.value + "' (first declared at " + place_of(first, d_.source()) +
+                                     "): rules naming it refer to the first, as in fuzzylite");
       }
       TermPlace term_place{t.where, false};
       fuzzy::Term term{t.name.value, fuzzy::Constant{0.0}};

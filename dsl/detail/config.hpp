@@ -50,6 +50,21 @@ using context_type =
     x3::context<x3::error_handler_tag, std::reference_wrapper<ErrorHandler>, phrase_context_type>;
 }  // namespace formula_parser
 
+namespace fcl_parser {
+// Between the statements of an FCL file: white space and comments. `//` and `#` run to the end
+// of the line, `%` too (fuzzylite's importer skips lines starting with it); `(* ... *)` is IEC
+// 61131-3's comment, `/* ... */` jFuzzyLogic's. `//@` starts a directive, not a comment.
+inline const auto skipper = ascii_space | (x3::lit("//") >> !x3::lit('@') >> *(x3::char_ - x3::eol)) |
+                            (x3::lit('#') >> *(x3::char_ - x3::eol)) |
+                            (x3::lit('%') >> *(x3::char_ - x3::eol)) |
+                            (x3::lit("(*") >> *(x3::char_ - x3::lit("*)")) >> x3::lit("*)")) |
+                            (x3::lit("/*") >> *(x3::char_ - x3::lit("*/")) >> x3::lit("*/"));
+using skipper_type = std::remove_cv_t<decltype(skipper)>;
+using phrase_context_type = x3::phrase_parse_context<skipper_type>::type;
+using context_type =
+    x3::context<x3::error_handler_tag, std::reference_wrapper<ErrorHandler>, phrase_context_type>;
+}  // namespace fcl_parser
+
 namespace fis_parser {
 // Between tokens of a .fis line: blanks and a stray CR (comments are whole lines).
 inline const auto skipper = ascii_blank | x3::lit('\r');

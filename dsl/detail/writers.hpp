@@ -12,8 +12,10 @@ namespace fuzzynav::dsl::detail {
 WriteResult write_fll(const fuzzy::EngineModel& model);
 WriteResult write_json(const fuzzy::EngineModel& model);
 WriteResult write_fis(const fuzzy::EngineModel& model);
+WriteResult write_fcl(const fuzzy::EngineModel& model);
 
 std::optional<fuzzy::EngineModel> read_fis(const SourceText& source, DiagnosticList& diagnostics);
+std::optional<fuzzy::EngineModel> read_fcl(const SourceText& source, DiagnosticList& diagnostics);
 
 // The text a writer puts for a rule: the rule's own text when it reads back as the same rule,
 // else the canonical text built from its structure (format_rule).

@@ -2,6 +2,7 @@ fuzzynav_add_test(dsl
   SOURCES
     model_compare.cpp
     test_diagnostic.cpp
+    test_fcl.cpp
     test_fll.cpp
     test_fuzzylite_differential.cpp
     test_fis.cpp

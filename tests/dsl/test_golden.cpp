@@ -57,7 +57,7 @@ GOLDEN_ERROR("unknown_norm", "unknown T-norm and S-norm, and a norm of the wrong
 GOLDEN_ERROR("unknown_defuzzifier", "unknown defuzzifier")
 GOLDEN_ERROR("unknown_activation", "unknown activation method")
 GOLDEN_ERROR("duplicate_variable", "duplicate variable name")
-GOLDEN_ERROR("duplicate_term", "duplicate term name")
+GOLDEN_WARNING("duplicate_term", "duplicate term name (rules refer to the first, as in fuzzylite)")
 GOLDEN_ERROR("wrong_parameter_count", "wrong parameter count for a term type")
 GOLDEN_ERROR("non_numeric_parameter", "non-numeric term parameters")
 GOLDEN_ERROR("nan_parameter", "NaN term parameter")
@@ -126,6 +126,9 @@ GOLDEN_JSON("json_not_a_rulebase", "a JSON file that is not a rulebase")
 GOLDEN_FIS("fis_syntax", "syntax errors, each at its line")
 GOLDEN_FIS("fis_structure", "counts, types, methods and keys that do not fit")
 GOLDEN_FIS("fis_rules", "rule lines with bad indices, hedges, connectives, weights, and renamed names")
+TEST_CASE("diagnostic (FCL): statements, blocks, terms, methods and rules that do not fit", "[golden]") {
+  check_golden("fcl_errors", ".fcl", false);
+}
 TEST_CASE("warning (.fis): padded parameters, counts, fuzzylite's keys, Octave's hedges are read",
           "[golden]") {
   check_golden("fis_real_world", ".fis", true);

@@ -1,0 +1,7 @@
+// Fuzz target: the FCL rulebase reader (dsl::parse_rulebase with Format::Fcl).
+#include "fuzz/rulebase_target.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  fuzzynav::fuzz::fuzz_rulebase(data, size, fuzzynav::dsl::Format::Fcl);
+  return 0;
+}
