@@ -175,7 +175,7 @@ const CommandRegistration registration{Command{
     "bench-engine", "Time the native engine against fuzzylite on the same random inputs (speedup, max diff)",
     80, [](CLI::App& sub) -> Runner {
       auto options = std::make_shared<BenchOptions>();
-      sub.add_option("rulebase", options->rulebase, "Rulebase file (.fll, .json, .fis)")->required();
+      sub.add_option("rulebase", options->rulebase, "Rulebase file (.fll, .json, .fis, .fcl)")->required();
       sub.add_flag("--json", options->json,
                    "Print JSON: native_ns_per_eval, fuzzylite_ns_per_eval, speedup, max_abs_diff, ...");
       sub.add_option("--n", options->n, "Number of random input vectors (default 20000)");

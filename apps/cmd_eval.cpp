@@ -452,7 +452,7 @@ const CommandRegistration registration{Command{
     "eval", "Evaluate a rulebase at given inputs (name=value ... or --csv FILE); --trace shows the rules", 20,
     [](CLI::App& sub) -> Runner {
       auto options = std::make_shared<EvalOptions>();
-      sub.add_option("rulebase", options->rulebase, "Rulebase file (.fll, .json, .fis)")->required();
+      sub.add_option("rulebase", options->rulebase, "Rulebase file (.fll, .json, .fis, .fcl)")->required();
       sub.add_option("inputs", options->assignments, "Input values as name=value (every input needs one)");
       sub.add_flag(
           "--trace", options->trace,

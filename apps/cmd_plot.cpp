@@ -289,7 +289,7 @@ const CommandRegistration registration{Command{
       sub.require_subcommand(1);
       CLI::App* mf = sub.add_subcommand(
           "mf", "Every term of each variable (all variables if none is named), like Fig. 6");
-      mf->add_option("RULEBASE", mf_options->rulebase, "Rulebase file (.fll, .json, .fis)")->required();
+      mf->add_option("RULEBASE", mf_options->rulebase, "Rulebase file (.fll, .json, .fis, .fcl)")->required();
       mf->add_option("VAR", mf_options->variables, "Variables to plot (inputs or outputs; default: all)");
       add_output_option(*mf, mf_options->output, "SVG file to write")->required();
       mf->add_option("--samples", mf_options->samples, "Points per term, 2 to 100000 (default 401)")
@@ -298,7 +298,7 @@ const CommandRegistration registration{Command{
       CLI::App* surface = sub.add_subcommand(
           "surface",
           "The control surface OUT(IN1, IN2) as a colour map with contours (like MATLAB's gensurf)");
-      surface->add_option("RULEBASE", surface_options->rulebase, "Rulebase file (.fll, .json, .fis)")
+      surface->add_option("RULEBASE", surface_options->rulebase, "Rulebase file (.fll, .json, .fis, .fcl)")
           ->required();
       // Three named positionals (one option with expected(3) showed as "IN1(3x)" in the usage).
       surface->add_option("IN1", surface_options->in1, "Input on the x axis")->required();

@@ -726,7 +726,7 @@ const CommandRegistration registration{Command{
     "test-mf", "Check a rulebase against data-driven expectations (membership functions and engine cases)",
     25, [](CLI::App& sub) -> Runner {
       auto options = std::make_shared<TestMfOptions>();
-      sub.add_option("RULEBASE", options->rulebase, "Rulebase file (.fll, .json, .fis)")->required();
+      sub.add_option("RULEBASE", options->rulebase, "Rulebase file (.fll, .json, .fis, .fcl)")->required();
       sub.add_option("EXPECTATIONS", options->expectations,
                      "Expectations file (.json, format: docs/test-mf.md)")
           ->required();

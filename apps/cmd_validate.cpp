@@ -1,4 +1,4 @@
-// fuzzynav validate FILE... [--strict] [--json]: reads rulebases (.fll, .json, .fis) and reports
+// fuzzynav validate FILE... [--strict] [--json]: reads rulebases (.fll, .json, .fis, .fcl) and reports
 // every error and warning, as FILE:LINE:COL: error: MESSAGE with the source line and a caret.
 // Exit status 0 when every file is valid, 1 otherwise; warnings fail only with --strict.
 // With --coverage [--threshold T] [--mirror SPEC] each valid file also gets a coverage report
@@ -132,7 +132,7 @@ void print_json(const ValidateOptions& options, const std::vector<FileReport>& r
 
 Runner setup_validate(CLI::App& sub) {
   auto options = std::make_shared<ValidateOptions>();
-  sub.add_option("FILE", options->files, "Rulebase files (.fll, .json, .fis)")->required();
+  sub.add_option("FILE", options->files, "Rulebase files (.fll, .json, .fis, .fcl)")->required();
   sub.add_flag("--strict", options->strict, "Fail on warnings too");
   sub.add_flag("--json", options->json, "Print the diagnostics as JSON on stdout (nothing on stderr)");
   sub.add_flag("--coverage", options->coverage,

@@ -2,6 +2,7 @@
 // model gets the same checks and warnings as FLL and JSON. The membership functions and
 // methods map onto fuzzylite's names (docs/rulebase-fis.md); the model keeps MATLAB/Octave
 // evaluation semantics (Semantics::Matlab), which the engine implements.
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -26,7 +27,9 @@ struct SectionData {
   Where where;
   std::string name;
   std::map<std::string, Entry> keys;
-  std::map<long long, Entry> memberships;  // MF1, MF2, ... by number
+  // The MF lines in file order (MATLAB and Octave read them in order; rule indices count them),
+  // with the number each one's key says.
+  std::vector<std::pair<long long, Entry>> memberships;
 };
 
 class FisReader {
@@ -150,8 +153,7 @@ class FisReader {
         if (key.size() > 2 && key.compare(0, 2, "MF") == 0 && current != Kind::System) {
           const auto number = parse_integer(key.substr(2));
           if (number && *number >= 1) {
-            if (!section->memberships.emplace(*number, Entry{&key_value->value, key_value}).second)
-              d_.error(at(*key_value), "duplicate " + key + " in [" + section->name + "]");
+            section->memberships.emplace_back(*number, Entry{&key_value->value, key_value});
             continue;
           }
         }
@@ -246,7 +248,113 @@ class FisReader {
     return n;
   }
 
-  LocatedText number(const fis_ast::Token& token) const { return {token.text, at(token)}; }
+  // A number of a .fis array. MATLAB's readfis evaluates the text (str2num), so files hold
+  // expressions such as -pi/4: those (numbers, pi, + - * / ^, parentheses) are evaluated;
+  // anything else is left for the compile pass to report.
+  LocatedText number(const fis_ast::Token& token) const {
+    if (parse_number(token.text).error == NumberError::None) return {token.text, at(token)};
+    if (const auto value = MatlabExpression(token.text).evaluate()) return {format_number(*value), at(token)};
+    return {token.text, at(token)};
+  }
+
+  class MatlabExpression {
+   public:
+    explicit MatlabExpression(std::string_view text) : text_(text) {}
+    std::optional<double> evaluate() {
+      const auto value = sum();
+      skip();
+      if (!value || at_ != text_.size() || !std::isfinite(*value)) return std::nullopt;
+      return value;
+    }
+
+   private:
+    void skip() {
+      while (at_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[at_]))) ++at_;
+    }
+    bool accept(char c) {
+      skip();
+      if (at_ < text_.size() && text_[at_] == c) {
+        ++at_;
+        return true;
+      }
+      return false;
+    }
+    std::optional<double> sum() {
+      auto value = product();
+      while (value) {
+        if (accept('+')) {
+          const auto rhs = product();
+          value = rhs ? std::optional<double>(*value + *rhs) : std::nullopt;
+        } else if (accept('-')) {
+          const auto rhs = product();
+          value = rhs ? std::optional<double>(*value - *rhs) : std::nullopt;
+        } else {
+          break;
+        }
+      }
+      return value;
+    }
+    std::optional<double> product() {
+      auto value = unary();
+      while (value) {
+        if (accept('*')) {
+          const auto rhs = unary();
+          value = rhs ? std::optional<double>(*value * *rhs) : std::nullopt;
+        } else if (accept('/')) {
+          const auto rhs = unary();
+          value = rhs ? std::optional<double>(*value / *rhs) : std::nullopt;
+        } else {
+          break;
+        }
+      }
+      return value;
+    }
+    std::optional<double> unary() {
+      if (++depth_ > 64) return std::nullopt;
+      std::optional<double> value;
+      if (accept('-')) {
+        value = unary();
+        if (value) value = -*value;
+      } else if (accept('+')) {
+        value = unary();
+      } else {
+        value = power();
+      }
+      --depth_;
+      return value;
+    }
+    std::optional<double> power() {
+      auto base = primary();
+      if (base && accept('^')) {
+        const auto exponent = unary();
+        return exponent ? std::optional<double>(std::pow(*base, *exponent)) : std::nullopt;
+      }
+      return base;
+    }
+    std::optional<double> primary() {
+      skip();
+      if (accept('(')) {
+        const auto value = sum();
+        return value && accept(')') ? value : std::nullopt;
+      }
+      std::size_t end = at_;
+      while (end < text_.size() &&
+             (std::isalnum(static_cast<unsigned char>(text_[end])) || text_[end] == '.' ||
+              ((text_[end] == '-' || text_[end] == '+') && end > at_ &&
+               (text_[end - 1] == 'e' || text_[end - 1] == 'E') &&
+               std::isdigit(static_cast<unsigned char>(text_[at_])))))
+        ++end;
+      const std::string word(text_.substr(at_, end - at_));
+      at_ = end;
+      if (word == "pi") return 3.14159265358979323846;
+      const ParsedNumber n = parse_number(word);
+      if (n.error == NumberError::None) return n.value;
+      return std::nullopt;
+    }
+    std::string_view text_;
+    std::size_t at_ = 0;
+    int depth_ = 0;
+  };
 
   // ---- variables --------------------------------------------------------------------------------
   void variables(long long declared, const std::map<long long, SectionData>& sections,
@@ -295,33 +403,48 @@ class FisReader {
       if (std::find(known.begin(), known.end(), key) == known.end())
         d_.error(at(*located.line),
                  "unknown key '" + key + "' in [" + section.name + "]" + suggest(key, known));
-    // The MF lines win over NumMFs (as MATLAB reads them); they must be numbered 1, 2, ... n.
+    // The MF lines win over NumMFs, and are read in order: the k-th MF line is MF k whatever its
+    // key says (MATLAB's and Octave's readfis read them so; slcp1.fis has two MF2 lines).
     const auto declared = count(section, "NumMFs");
     const auto present = static_cast<long long>(section.memberships.size());
-    bool contiguous = true;
-    for (long long m = 1; m <= present; ++m)
-      if (!section.memberships.count(m) && !broken(section)) {
-        const auto& [last, last_entry] = *section.memberships.rbegin();
-        d_.error(at(*last_entry.line), "MF" + std::to_string(m) +
-                                           " is missing (the membership functions are "
-                                           "numbered MF1, MF2, ... without gaps; found MF" +
-                                           std::to_string(last) + ")");
-        contiguous = false;
-        break;
-      }
+    for (long long m = 1; m <= present; ++m) {
+      const auto& [number, entry] = section.memberships[static_cast<std::size_t>(m - 1)];
+      if (number != m)
+        d_.warning(at(*entry.line), "MF" + std::to_string(number) + " is membership function line " +
+                                        std::to_string(m) + " of [" + section.name + "]: read as MF" +
+                                        std::to_string(m) + ", as MATLAB and Octave read MF lines in order");
+    }
     const bool syntax_error = broken(section);  // an MF line did not parse: reported, counts unknown
-    if (declared && contiguous && !syntax_error && *declared != present)
+    if (declared && !syntax_error && *declared != present)
       d_.warning(at(*find(section, "NumMFs")->line),
                  "NumMFs=" + std::to_string(*declared) + " but [" + section.name + "] has " +
                      std::to_string(present) + " membership function" + (present == 1 ? "" : "s") + ": the " +
                      std::to_string(present) + " MF lines are read, as MATLAB reads them");
+    long long position = 0;
     for (const auto& [number, located] : section.memberships) {
+      ++position;
       const auto* mf = boost::get<fis_ast::Membership>(&located.value->get());
       if (!mf) {
         d_.error(at(*located.line), "MF" + std::to_string(number) + " must be 'name':'type',[parameters]");
         continue;
       }
-      v.terms.push_back(term(*mf, output, sugeno, static_cast<int>(number)));
+      TermSpec t = term(*mf, output, sugeno, static_cast<int>(position));
+      // Rule lines name MFs by index: two MFs of one name (MATLAB's juggler.fis has nine
+      // 'out1mf') must stay apart in the model, whose rules name terms.
+      if (!t.name.value.empty()) {
+        std::string unique = t.name.value;
+        for (int k = 2; std::any_of(v.terms.begin(), v.terms.end(),
+                                    [&](const TermSpec& other) { return other.name.value == unique; });
+             ++k)
+          unique = t.name.value + "_" + std::to_string(k);
+        if (unique != t.name.value) {
+          d_.warning(t.name.where, "a second membership function named '" + t.name.value + "' in [" +
+                                       section.name + "]: renamed '" + unique +
+                                       "' (rule lines refer to MFs by number)");
+          t.name.value = unique;
+        }
+      }
+      v.terms.push_back(std::move(t));
     }
     mf_counts_[output].push_back(syntax_error ? declared.value_or(present) : present);
     return v;

@@ -5,17 +5,62 @@
 % uniform points (Octave's rand with a fixed seed). Run from tests/corpus/:
 %   octave --no-gui --quiet generate_fis.m
 % Numbers are written with 17 digits.
+1;  % a script file, not a function file
+
+function [fis, how] = read_normalised (path)
+  how = '';
+  try
+    fis = readfis (path);
+    evalfis (zeros (1, columns (fis.input)) + [fis.input.range](1:2:end), fis);
+    return;
+  catch
+  end_try_catch
+  counts = struct ('trimf', 3, 'trapmf', 4, 'gaussmf', 2, 'gauss2mf', 4, 'gbellmf', 3, 'sigmf', 2, ...
+                   'dsigmf', 4, 'psigmf', 4, 'smf', 2, 'zmf', 2, 'pimf', 4, 'constant', 1);
+  text = fileread (path);
+  lines = strsplit (text, "\n");
+  out = {};
+  has_version = any (strncmp (strtrim (lines), 'Version', 7));
+  for i = 1:numel (lines)
+    line = regexprep (lines{i}, "\r$", '');
+    tokens = regexp (line, "^(\\s*MF\\d+\\s*=\\s*'[^']*'\\s*:\\s*'([a-z0-9]+)'\\s*,\\s*\\[)([^\\]]*)(\\].*)$", 'tokens');
+    if (! isempty (tokens) && isfield (counts, tokens{1}{2}))
+      values = strsplit (strtrim (tokens{1}{3}));
+      values = values(1:min (end, counts.(tokens{1}{2})));
+      line = [tokens{1}{1} strjoin(values, ' ') tokens{1}{4}];
+    endif
+    out{end + 1} = line;
+    if (! has_version && strncmp (strtrim (line), 'Type', 4))
+      out{end + 1} = 'Version=2.0';
+    endif
+  endfor
+  copy = [tempname() '.fis'];
+  fid = fopen (copy, 'w');
+  fprintf (fid, '%s\n', out{:});
+  fclose (fid);
+  try
+    fis = readfis (copy);
+    how = ' of a copy with a Version line and parameter lists cut to their length';
+  catch err
+    fis = [];
+    how = err.message;
+  end_try_catch
+  delete (copy);
+endfunction
+
 pkg load fuzzy-logic-toolkit
 rand ('seed', 20240611);
 files = dir ('fis/*.fis');
 for k = 1:numel (files)
   path = ['fis/' files(k).name];
-  try
-    fis = readfis (path);
-  catch err
-    printf ('%s: Octave cannot read it (%s): no reference\n', path, err.message);
+  % Octave 0.4.6's readfis needs what old MATLAB files lack or pad (a Version line, exact
+  % parameter counts): it reads a normalised copy, which MATLAB would read the same way
+  % (docs/rulebase-fis.md: MATLAB ignores the padding; Version is not used by evaluation).
+  [fis, how] = read_normalised (path);
+  if (isempty (fis))
+    printf ('%s: Octave cannot read it (%s): no reference\n', path, how);
     continue;
-  end_try_catch
+  endif
   n = columns (fis.input);
   lo = zeros (1, n); hi = zeros (1, n);
   for j = 1:n
@@ -32,7 +77,7 @@ for k = 1:numel (files)
   end_try_catch
   out = [path(1:end-4) '.reference.csv'];
   fid = fopen (out, 'w');
-  fprintf (fid, '# made by Octave %s fuzzy-logic-toolkit %s: readfis, evalfis\n', version (), '0.4.6');
+  fprintf (fid, '# made by Octave %s fuzzy-logic-toolkit %s: readfis%s, evalfis\n', version (), '0.4.6', how);
   header = {};
   for j = 1:n
     header{end + 1} = fis.input(j).name;

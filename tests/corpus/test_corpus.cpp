@@ -65,7 +65,35 @@ TEST_CASE("corpus: every file loads and evaluates as the tool that owns its form
   // The corpus is there, in every format, and its references are mostly numbers.
   CHECK(by_format[0] >= 30);
   CHECK(by_format[1] >= 10);
-  CHECK(by_format[2] >= 20);
+  CHECK(by_format[2] >= 15);
   CHECK(rows >= checked * 50);
   CHECK(finite > values * 3 / 4);
+}
+
+// MATLAB files that Octave's toolkit refuses to evaluate (its parameter checks: trapmf with
+// equal vertices, gbellmf with a fractional b; its readfis's fixed line order), which MATLAB
+// reads: they load, compile and evaluate to numbers; no tool here makes references for them.
+TEST_CASE("corpus: files without a reference (Octave refuses them) load and evaluate", "[corpus]") {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kCorpus / "load_only")) {
+    if (entry.path().extension() != ".fis" && entry.path().extension() != ".fcl" &&
+        entry.path().extension() != ".fll")
+      continue;
+    INFO(entry.path().string());
+    const dsl::LoadResult loaded = dsl::load_rulebase(entry.path());
+    INFO(dsl::format(loaded.diagnostics));
+    REQUIRE(loaded.model);
+    const fuzzy::Engine engine = fuzzy::compile(*loaded.model);
+    fuzzy::Workspace workspace(engine);
+    std::vector<double> outputs(engine.output_count());
+    int finite = 0;
+    const auto rows = corpus::input_rows(*loaded.model, 20);
+    for (const auto& row : rows) {
+      fuzzy::evaluate(engine, row, workspace, outputs);
+      for (double v : outputs) finite += std::isfinite(v);
+    }
+    CHECK(finite > 0);
+    ++files;
+  }
+  CHECK(files >= 5);
 }
