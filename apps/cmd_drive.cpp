@@ -85,6 +85,7 @@ struct Run {
   // at diverged_time_s with final_state the state there (finite).
   std::optional<double> diverged_time_s;
   std::string diverged_variable;  // sim::non_finite_variable's name, e.g. "u", "input.omega_right"
+  bool runaway = false;           // finite, but beyond vehicle::beyond_physical_bounds
   long steps = 0;
   long controller_faults = 0;
   double wall_seconds = 0.0;
@@ -152,6 +153,13 @@ Run simulate(const vehicle::Params& params, const vehicle::Ground& ground, doubl
       break;
     }
     ++run.steps;
+    // Finite but beyond what a wheeled robot can do (vehicle::kMaxPlausibleSpeed, ...).
+    if (const char* runaway = vehicle::beyond_physical_bounds(params, state)) {
+      run.diverged_time_s = t + dt;
+      run.diverged_variable = runaway;
+      run.runaway = true;
+      break;
+    }
   }
   run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.final_state = state;
@@ -244,7 +252,12 @@ int run_drive(const DriveOptions& o) {
 
   // Values that parse but make no physical sense: usage errors naming the flag.
   const double dt = o.dt.value_or(params.time_step);
-  require(std::isfinite(dt) && dt > 0.0 && dt <= 0.1, "--dt must be in (0, 0.1] s, got " + number_text(dt));
+  // The scenario format's own limits for a physics step (sim::kMinPhysicsStep): --dt 1e-19
+  // overflowed the step count, 1e-9 would run for an hour. With a controller, at most its period.
+  const double max_dt = closed_loop ? control::kControlPeriod : sim::kMaxPhysicsStep;
+  require(std::isfinite(dt) && dt >= sim::kMinPhysicsStep && dt <= max_dt,
+          "--dt must be in [" + number_text(sim::kMinPhysicsStep) + ", " + number_text(max_dt) + "] s" +
+              (closed_loop ? " (at most the controller's period)" : "") + ", got " + number_text(dt));
   // The trace is held in memory (a row per 10 ms): an hour is 360,000 rows.
   require(std::isfinite(o.time) && o.time >= 0.0 && o.time <= 3600.0,
           "--time must be in [0, 3600] s, got " + number_text(o.time));
@@ -321,7 +334,8 @@ int run_drive(const DriveOptions& o) {
     keep_outputs_on_failure();  // the trace up to the last finite state is the diagnosis
     std::fflush(stdout);
     std::cerr << "fuzzynav drive: error: the simulation diverged at t = " << number_text(*run.diverged_time_s)
-              << " s (non-finite " << run.diverged_variable << "); " << trace
+              << " s (" << (run.runaway ? "" : "non-finite ") << run.diverged_variable
+              << (run.runaway ? " beyond its physical bound" : "") << "); " << trace
               << " ends at the last finite state (" << run.rows.size()
               << " rows); try a smaller --dt or the other integrator\n";
     return kFailure;

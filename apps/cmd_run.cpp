@@ -23,9 +23,13 @@ namespace fuzzynav::app {
 
 namespace {
 
+// Fixed notation, in a bounded width: %e beyond a billion (a diverging run's figures).
 std::string format_number(double value, const char* format) {
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
+  if (std::isfinite(value) && std::fabs(value) >= 1e9)
+    std::snprintf(buffer, sizeof buffer, "%.3e", value);
+  else
+    std::snprintf(buffer, sizeof buffer, format, value);
   return buffer;
 }
 
@@ -85,6 +89,12 @@ std::optional<PreparedRun> prepare_run(const std::string& scenario_path, const R
   p.loaded = std::move(*loaded);
   p.loaded.vehicle.time_step = p.scenario.timing.physics_step;
   p.world = std::make_unique<sim::World>(p.scenario);
+  // A start inside a solid or a target inside an obstacle: refused here, where the vehicle's
+  // footprint is known, at the scenario's `start` / `target`.
+  const auto placement = sim::placement_errors(p.scenario, *p.world, sim::footprint_of(p.loaded.vehicle));
+  for (const sim::PlacementError& e : placement)
+    err << dsl::format(sim::scenario_error_at(scenario_path, e.pointer, e.message));
+  if (!placement.empty()) return std::nullopt;
   p.regions = sim::regions_from_metadata(p.scenario);
   return p;
 }

@@ -125,7 +125,13 @@ std::string_view trim(std::string_view s) {
 }
 
 // A number written in an expectation, blanks around it allowed (app::parse_number takes none).
-std::optional<double> parse_trimmed_number(std::string_view text) { return parse_number(trim(text)); }
+// Only finite numbers: "<= nan" compares false with everything and "< inf" with nothing useful
+// (the conditions 'nan' and 'not nan' test for NaN).
+std::optional<double> parse_trimmed_number(std::string_view text) {
+  const auto value = parse_number(trim(text));
+  if (!value || !std::isfinite(*value)) return std::nullopt;
+  return value;
+}
 
 std::optional<Condition> parse_condition(std::string_view written) {
   Condition c;
@@ -245,6 +251,8 @@ class ExpectationReader {
       return std::move(result_);
     }
     const json& cases = root["cases"];
+    // No case checks nothing: a file whose cases were all lost would pass.
+    if (cases.empty()) error("/cases", "", "\"cases\" is empty: give at least one case to check");
     for (std::size_t k = 0; k < cases.size(); ++k) read_case(cases[k], k, defaults);
     return std::move(result_);
   }
@@ -489,6 +497,13 @@ class ExpectationReader {
     s.from = sweep["from"].get<double>();
     s.to = sweep["to"].get<double>();
     s.steps = static_cast<std::size_t>(sweep["steps"].get<long long>());
+    // From 1e308 to -1e308 the step (to - from) overflows: every point would be nan or -inf.
+    if (!std::isfinite(s.to - s.from)) {
+      error(pointer + "/to", where,
+            "the sweep from " + number_text(s.from) + " to " + number_text(s.to) +
+                " spans more than a double can hold");
+      return;
+    }
     c.sweep = s;
   }
 

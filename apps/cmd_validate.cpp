@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -148,16 +149,20 @@ Runner setup_validate(CLI::App& sub) {
       "Coverage: mirror map for the symmetry check, e.g. \"course=-course,proximityRgt<->proximityLft,"
       "yawrate=-yawrate\" (default: the rulebase's properties.mirror)"));
   coverage_only.push_back(sub.add_option("--samples", options->coverage_options.samples,
-                                         "Coverage: quasi-random samples (default 1000000)")
-                              ->check(whole_number()));
+                                         "Coverage: quasi-random samples, 1 to 100000000 (default 1000000)")
+                              ->check(whole_number(1, kMaxCoverageSamples)));
   coverage_only.push_back(
       sub.add_option("--seed", options->coverage_options.seed,
                      "Coverage: seed of the sample sequence, a whole number >= 0 (default 1)")
           ->check(whole_number()));
   coverage_only.push_back(
       sub.add_option("--budget", options->coverage_options.box_budget,
-                     "Coverage: box evaluations the exact part may spend (default 300000)")
-          ->check(whole_number()));
+                     "Coverage: box evaluations the exact part may spend, up to 10000000 (default 300000)")
+          ->check(whole_number(0, kMaxCoverageBudget)));
+  coverage_only.push_back(
+      sub.add_option("--time-limit", options->coverage_options.time_limit_s,
+                     "Coverage: seconds the analysis of a file may take before it ends with a partial, "
+                     "marked result (default 120; 0 = no limit)"));
   coverage_only.push_back(
       sub.add_option("--max-boxes", options->coverage_options.max_boxes,
                      "Coverage: boxes listed per kind in the report (default 10; 0 = all)")
@@ -169,7 +174,11 @@ Runner setup_validate(CLI::App& sub) {
     bool coverage_flags = false;
     for (const CLI::Option* option : coverage_only) coverage_flags = coverage_flags || option->count() > 0;
     if (coverage_flags && !options->coverage)
-      throw UsageError{"--threshold, --mirror, --samples, --seed, --budget and --max-boxes need --coverage"};
+      throw UsageError{
+          "--threshold, --mirror, --samples, --seed, --budget, --time-limit and --max-boxes need --coverage"};
+    const double limit = options->coverage_options.time_limit_s;
+    if (!(std::isfinite(limit) && limit >= 0.0 && limit <= 86400.0))
+      throw UsageError{"--time-limit must be in [0, 86400] s (0: no limit), got " + number_text(limit)};
     const double threshold = options->coverage_options.threshold;
     if (!(threshold > 0.0 && threshold <= 1.0))
       throw UsageError{"--threshold must be in (0, 1], not " + std::to_string(threshold)};

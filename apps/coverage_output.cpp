@@ -2,7 +2,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -175,6 +178,47 @@ std::string describe_mirror(const EngineModel& model, const MirrorMap& mirror) {
   return text.empty() ? "identity" : text;
 }
 
+namespace {
+
+// Progress of a long analysis on stderr, when stderr is a terminal: a line redrawn in place,
+// from two seconds on (a shorter analysis shows nothing). Logs and pipes get no progress lines,
+// so what a script reads does not depend on how fast the machine was.
+class CoverageProgressLine {
+ public:
+  explicit CoverageProgressLine(std::string file) : file_(std::move(file)), tty_(::isatty(2) != 0) {}
+  void update(const fuzzy::CoverageProgress& p) {
+    if (!tty_) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    if (elapsed < 2.0) return;
+    const int tenth = static_cast<int>(10.0 * p.fraction);
+    if (!tty_ && std::string(p.phase) == phase_ && tenth == tenth_) return;
+    if (tty_ && elapsed - drawn_ < 0.2) return;
+    phase_ = std::string(p.phase);
+    tenth_ = tenth;
+    drawn_ = elapsed;
+    std::fprintf(stderr, "%scoverage: %s: %s part %3.0f %% (%.0f s)%s", tty_ ? "\r" : "", file_.c_str(),
+                 phase_.c_str(), 100.0 * p.fraction, elapsed, tty_ ? "\x1b[K" : "\n");
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  void done() {
+    if (shown_ && tty_) std::fprintf(stderr, "\r\x1b[K");
+    shown_ = false;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  std::string file_;
+  bool tty_;
+  Clock::time_point start_ = Clock::now();
+  std::string phase_;
+  int tenth_ = -1;
+  double drawn_ = -1.0;
+  bool shown_ = false;
+};
+
+}  // namespace
+
 CoverageCheck check_coverage(const EngineModel& model, const std::string& file, std::string_view source,
                              const CoverageCheckOptions& options) {
   CoverageCheck check;
@@ -201,13 +245,19 @@ CoverageCheck check_coverage(const EngineModel& model, const std::string& file, 
   analysis.samples = options.samples;
   analysis.seed = options.seed;
   analysis.box_budget = options.box_budget;
+  analysis.time_limit_s = options.time_limit_s;
+  CoverageProgressLine progress(file);
+  analysis.progress = [&progress](const fuzzy::CoverageProgress& p) { progress.update(p); };
   try {
     check.report = fuzzy::analyze_coverage(model, analysis, check.mirror ? &*check.mirror : nullptr);
   } catch (const std::invalid_argument& e) {
+    progress.done();
     return fail(e.what());
   } catch (const fuzzy::CompileError& e) {
+    progress.done();
     return fail(e.what());
   }
+  progress.done();
   const CoverageReport& r = *check.report;
   const MirrorMap* mirror = check.mirror ? &*check.mirror : nullptr;
   check.text = coverage_text(model, r, mirror, options.max_boxes);
@@ -276,6 +326,7 @@ CoverageCheck check_coverage(const EngineModel& model, const std::string& file, 
   if (r.inconsistent_samples > 0)
     warn("internal error: " + std::to_string(r.inconsistent_samples) +
          " sampled points contradict the exact part (please report this)");
+  if (r.partial) warn("partial result: " + r.partial_reason);
   return check;
 }
 
@@ -284,6 +335,7 @@ std::string coverage_text(const EngineModel& model, const CoverageReport& r, con
   std::ostringstream out;
   const std::string t = number(r.options.threshold);
   out << "coverage (threshold " << t << ", strength = the strongest rule activation at a point):\n";
+  if (r.partial) out << "  PARTIAL RESULT: " << r.partial_reason << "\n";
   out << "  sampled: " << r.samples << " quasi-random points (seed " << r.options.seed
       << "): " << percent(r.sampled_fraction) << " below " << t << " (" << r.samples_below << " points; "
       << seconds(r.sampled_seconds) << ")\n";
@@ -387,6 +439,8 @@ std::string coverage_text(const EngineModel& model, const CoverageReport& r, con
 nlohmann::json coverage_json(const EngineModel& model, const CoverageReport& r, const MirrorMap* mirror,
                              std::size_t max_boxes) {
   nlohmann::json out;
+  out["partial"] = r.partial;
+  if (r.partial) out["partial_reason"] = r.partial_reason;
   out["threshold"] = r.options.threshold;
   out["box"] = box_json(model, r.box);
   nlohmann::json worst = nlohmann::json::array();

@@ -26,7 +26,16 @@ struct CoverageCheckOptions {
   std::size_t box_budget = 300'000;
   std::optional<std::string> mirror_spec;  // --mirror; overrides the rulebase's properties.mirror
   std::size_t max_boxes = 10;              // boxes listed per kind (0: all)
+  // --time-limit: seconds the analysis of one file may take; then it ends with a partial,
+  // marked result (0: no limit).
+  double time_limit_s = 120.0;
 };
+
+// The largest --samples and --budget (docs/reliability.md): the sampled part takes about a
+// microsecond per sample and rule; the exact part holds its search tree in memory (a few
+// hundred bytes per evaluation, within fuzzy::kDefaultCoverageMemoryBytes).
+inline constexpr std::size_t kMaxCoverageSamples = 100'000'000;
+inline constexpr std::size_t kMaxCoverageBudget = 10'000'000;
 
 struct CoverageCheck {
   std::vector<dsl::Diagnostic> diagnostics;  // one warning per finding; an error if the check could not run

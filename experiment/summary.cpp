@@ -101,7 +101,11 @@ std::string percent(double rate) {
 std::string fixed(double value, int decimals) {
   if (!std::isfinite(value)) return "-";
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  // Bounded width (a diverging run's figures can be astronomical): %e beyond a billion.
+  if (std::fabs(value) >= 1e9)
+    std::snprintf(buffer, sizeof buffer, "%.3e", value);
+  else
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
   return buffer;
 }
 

@@ -122,8 +122,11 @@ std::string term_name(const EngineModel& model, const Proposition& p) {
 
 // The consequents of `a` and `b` that name the same output with terms whose centroids lie more
 // than `separation` of the output's range apart (a hedged term counts as far from anything).
+// `centroids[output][term]`: term_centroid of every output term, computed once (a rulebase of a
+// thousand rules has a million pairs).
 std::vector<std::string> consequent_conflicts(const EngineModel& model, const Rule& a, const Rule& b,
-                                              double separation) {
+                                              double separation,
+                                              const std::vector<std::vector<double>>& centroids) {
   std::vector<std::string> conflicts;
   for (const Proposition& pa : a.consequents)
     for (const Proposition& pb : b.consequents) {
@@ -131,7 +134,7 @@ std::vector<std::string> consequent_conflicts(const EngineModel& model, const Ru
       const OutputVariable& out = model.outputs[static_cast<std::size_t>(pa.variable)];
       const auto centroid = [&](const Proposition& p) {
         if (p.term == kNoTerm || !p.hedges.empty()) return std::numeric_limits<double>::quiet_NaN();
-        return term_centroid(out.terms[static_cast<std::size_t>(p.term)], out.minimum, out.maximum);
+        return centroids[static_cast<std::size_t>(pa.variable)][static_cast<std::size_t>(p.term)];
       };
       const double distance = std::fabs(centroid(pa) - centroid(pb));
       const double width = out.maximum - out.minimum;
@@ -393,12 +396,28 @@ ExactCoverage exact_coverage(const EngineModel& model, const ExactCoverageOption
 
   ExactCoverage result;
   std::vector<Box> boxes;  // per tree node
+  // Per tree node: the lower bound of the strongest activation, and the per-rule bounds while
+  // the node waits in the queue (released when it is split or left: nr intervals per node
+  // made 2.5 GB of a large budget).
+  std::vector<double> node_lower;
   std::vector<Bounds> node_bounds;
+  // Memory the search holds: every node (its box, its tree entry, its lower bound) and the
+  // per-rule bounds of the nodes in the queue.
+  const std::size_t node_bytes = sizeof(ExactCoverage::Node) + sizeof(Box) + sizeof(double) + sizeof(Bounds) +
+                                 whole.ranges.size() * sizeof(Interval);
+  const std::size_t bounds_bytes = evaluator.rules().size() * sizeof(Interval);
+  std::size_t held_bytes = 0;
   const auto add_node = [&](Box box, Bounds bounds) {
     result.tree.push_back({});
     boxes.push_back(std::move(box));
+    node_lower.push_back(bounds.lower);
     node_bounds.push_back(std::move(bounds));
+    held_bytes += node_bytes + bounds_bytes;
     return static_cast<std::int32_t>(result.tree.size() - 1);
+  };
+  const auto release_bounds = [&](std::int32_t node) {
+    std::vector<Interval>().swap(node_bounds[static_cast<std::size_t>(node)].rules);
+    held_bytes -= bounds_bytes;
   };
   const auto classify = [&](const Bounds& b) {
     if (b.lower >= threshold) return Status::Covered;
@@ -413,12 +432,32 @@ ExactCoverage exact_coverage(const EngineModel& model, const ExactCoverageOption
   // Largest undecided boxes first, so a budget runs out on small boxes.
   using Item = std::pair<double, std::int32_t>;
   std::priority_queue<Item> queue;
-  if (result.tree[0].status == Status::Undecided) queue.push({1.0, 0});
+  if (result.tree[0].status == Status::Undecided)
+    queue.push({1.0, 0});
+  else
+    release_bounds(0);
+  std::size_t iterations = 0;
   while (!queue.empty()) {
+    if (++iterations % 64 == 0) {
+      if (std::chrono::steady_clock::now() >= options.deadline) {
+        result.time_exhausted = true;
+        break;
+      }
+      if (options.progress)
+        options.progress(
+            {"exact", std::min(1.0, static_cast<double>(result.evaluations) /
+                                        static_cast<double>(std::max<std::size_t>(1, options.box_budget)))});
+    }
+    // Two more nodes (and at most one trial pair beside them) must fit.
+    if (held_bytes + 4 * (node_bytes + bounds_bytes) > options.memory_limit_bytes) {
+      result.memory_exhausted = true;
+      break;
+    }
     const std::int32_t node = queue.top().second;
     queue.pop();
-    const Box& box = boxes[static_cast<std::size_t>(node)];
-    const Bounds& bounds = node_bounds[static_cast<std::size_t>(node)];
+    const Box box = boxes[static_cast<std::size_t>(node)];
+    const Bounds bounds = std::move(node_bounds[static_cast<std::size_t>(node)]);
+    release_bounds(node);
     // Candidate inputs: those read by a rule that could still reach the threshold here.
     std::set<std::size_t> candidates;
     for (std::size_t r = 0; r < bounds.rules.size(); ++r)
@@ -474,9 +513,14 @@ ExactCoverage exact_coverage(const EngineModel& model, const ExactCoverageOption
     for (std::int32_t child : {below, above}) {
       const Status s = classify(node_bounds[static_cast<std::size_t>(child)]);
       result.tree[static_cast<std::size_t>(child)].status = s;
-      if (s == Status::Undecided) queue.push({0.5 * volume, child});
+      if (s == Status::Undecided)
+        queue.push({0.5 * volume, child});
+      else
+        release_bounds(child);
     }
   }
+  node_bounds.clear();
+  node_bounds.shrink_to_fit();
 
   std::vector<Box> uncovered;
   std::vector<Box> undecided;
@@ -484,7 +528,7 @@ ExactCoverage exact_coverage(const EngineModel& model, const ExactCoverageOption
   for (std::size_t n = 0; n < result.tree.size(); ++n) {
     const Status s = result.tree[n].status;
     if (s == Status::Split) continue;
-    result.lowest_bound = std::min(result.lowest_bound, node_bounds[n].lower);
+    result.lowest_bound = std::min(result.lowest_bound, node_lower[n]);
     if (s == Status::Uncovered) {
       result.uncovered_fraction += boxes[n].volume_fraction(whole);
       uncovered.push_back(boxes[n]);
@@ -1010,8 +1054,33 @@ CoverageReport analyze_coverage(const EngineModel& model, const CoverageOptions&
   SampledActivations sampled(engine, report.rules);
 
   const auto started = Clock::now();
-  report.exact = exact_coverage(model, {threshold, options.box_budget, options.min_width_fraction});
+  const Clock::time_point deadline = options.time_limit_s > 0.0
+                                         ? started + std::chrono::duration_cast<Clock::duration>(
+                                                         std::chrono::duration<double>(options.time_limit_s))
+                                         : Clock::time_point::max();
+  const auto mark_partial = [&](std::string reason) {
+    if (!report.partial) report.partial_reason = std::move(reason);
+    report.partial = true;
+  };
+  {
+    ExactCoverageOptions exact;
+    exact.threshold = threshold;
+    exact.box_budget = options.box_budget;
+    exact.min_width_fraction = options.min_width_fraction;
+    exact.memory_limit_bytes = options.memory_limit_bytes;
+    exact.deadline = deadline;
+    exact.progress = options.progress;
+    report.exact = exact_coverage(model, exact);
+  }
   report.exact_seconds = seconds_since(started);
+  if (report.exact.time_exhausted)
+    mark_partial(
+        "the time limit (" + std::to_string(static_cast<long long>(options.time_limit_s)) +
+        " s) was reached in the exact part: its undecided boxes are larger than the budget would leave");
+  else if (report.exact.memory_exhausted)
+    mark_partial(
+        "the memory limit (" + std::to_string(options.memory_limit_bytes >> 20) +
+        " MiB) was reached in the exact part: its undecided boxes are larger than the budget would leave");
 
   // Exact per-rule maxima over the whole box.
   std::vector<Interval> root(nr);
@@ -1037,13 +1106,26 @@ CoverageReport analyze_coverage(const EngineModel& model, const CoverageOptions&
     bool held = true;
   };
   std::vector<Candidate> candidates;
-  for (std::size_t a = 0; a < nr; ++a)
+  // Every ordered pair of rules: at most kMaxCoveragePairs (a rulebase with thousands of rules
+  // would need gigabytes and hours); beyond it the overlap and subsumption checks are left out
+  // and the report says so.
+  const bool pairs_checked = nr * (nr - 1) <= kMaxCoveragePairs;
+  if (!pairs_checked)
+    mark_partial("the overlap and subsumption checks were left out: " + std::to_string(nr) +
+                 " rules make more than " + std::to_string(kMaxCoveragePairs) + " rule pairs");
+  std::vector<std::vector<double>> centroids;
+  for (const OutputVariable& out : model.outputs) {
+    centroids.emplace_back();
+    for (const Term& term : out.terms)
+      centroids.back().push_back(term_centroid(term, out.minimum, out.maximum));
+  }
+  for (std::size_t a = 0; a < nr && pairs_checked; ++a)
     for (std::size_t b = 0; b < nr; ++b) {
       if (a == b) continue;
       const Rule& ra = rule_of(model, report.rules[a]);
       const Rule& rb = rule_of(model, report.rules[b]);
       if (a < b) {
-        auto conflicts = consequent_conflicts(model, ra, rb, options.conflict_separation);
+        auto conflicts = consequent_conflicts(model, ra, rb, options.conflict_separation, centroids);
         if (!conflicts.empty()) conflicting.push_back({a, b, std::move(conflicts), -1.0, {}});
       }
       // Is a subsumed by b? Same (or fewer) consequents, weight no larger, and b fires at least
@@ -1066,8 +1148,17 @@ CoverageReport analyze_coverage(const EngineModel& model, const CoverageOptions&
       candidates.push_back({a, b, proven});
     }
 
+  // The pairs each rule takes part in, so that a sample visits only the pairs of rules that
+  // fire there (a pair's degree and a subsumption's test change only where its rules fire).
+  std::vector<std::vector<std::size_t>> conflicts_of(nr), candidates_of(nr);
+  for (std::size_t k = 0; k < conflicting.size(); ++k) conflicts_of[conflicting[k].a].push_back(k);
+  for (std::size_t k = 0; k < candidates.size(); ++k)
+    if (!candidates[k].proven) candidates_of[candidates[k].rule].push_back(k);
+
   // Sampling.
   std::vector<double> unit(ni), x(ni), act(nr);
+  std::vector<std::size_t> firing;
+  firing.reserve(nr);
   std::vector<std::size_t> strongest_count(nr, 0);
   std::vector<double> max_sampled(nr, -kInf);
   std::vector<std::vector<double>> max_at(nr);
@@ -1080,7 +1171,19 @@ CoverageReport analyze_coverage(const EngineModel& model, const CoverageOptions&
     }
     return true;
   };
+  std::size_t taken = 0;
   for (std::size_t s = 0; s < options.samples; ++s) {
+    if (s % 1024 == 0 && s > 0) {
+      if (Clock::now() >= deadline) {
+        mark_partial("the time limit (" + std::to_string(static_cast<long long>(options.time_limit_s)) +
+                     " s) was reached while sampling: " + std::to_string(s) + " of " +
+                     std::to_string(options.samples) + " samples taken");
+        break;
+      }
+      if (options.progress)
+        options.progress({"sampled", static_cast<double>(s) / static_cast<double>(options.samples)});
+    }
+    ++taken;
     sequence.next(unit);
     for (std::size_t i = 0; i < ni; ++i)
       x[i] = report.box.ranges[i].lo + unit[i] * (report.box.ranges[i].hi - report.box.ranges[i].lo);
@@ -1126,32 +1229,41 @@ CoverageReport analyze_coverage(const EngineModel& model, const CoverageOptions&
       std::sort(report.worst.begin(), report.worst.end(),
                 [](const SampledPoint& a, const SampledPoint& b) { return a.strongest < b.strongest; });
     }
-    for (Pair& p : conflicting) {
-      const double d = std::min(act[p.a], act[p.b]);
-      if (d > p.degree) {
-        p.degree = d;
-        p.at = x;
+    firing.clear();
+    for (std::size_t r = 0; r < nr; ++r)
+      if (act[r] > 0.0) firing.push_back(r);
+    for (std::size_t a : firing) {
+      for (std::size_t k : conflicts_of[a]) {
+        Pair& p = conflicting[k];
+        const double d = std::min(act[p.a], act[p.b]);
+        if (d > p.degree) {
+          p.degree = d;
+          p.at = x;
+        }
+      }
+      for (std::size_t k : candidates_of[a]) {
+        Candidate& c = candidates[k];
+        // 1e-12: the same degree computed along two rules' different evaluation orders.
+        if (c.held && act[c.by] < act[c.rule] - 1e-12) c.held = false;
       }
     }
-    for (Candidate& c : candidates)
-      // 1e-12: the same degree computed along two rules' different evaluation orders.
-      if (c.held && !c.proven && act[c.by] < act[c.rule] - 1e-12) c.held = false;
   }
-  report.samples = options.samples;
+  // A pair whose rules never both fired has degree 0 (no sample had them overlap).
+  for (Pair& p : conflicting)
+    if (p.degree < 0.0) p.degree = 0.0;
+  report.samples = taken;
   report.sampled_seconds = seconds_since(sampling_started);
   report.sampled_fraction =
-      options.samples > 0 ? static_cast<double>(report.samples_below) / static_cast<double>(options.samples)
-                          : 0.0;
+      taken > 0 ? static_cast<double>(report.samples_below) / static_cast<double>(taken) : 0.0;
   for (std::size_t r = 0; r < nr; ++r) {
     RuleStatistics& st = report.rule_statistics[r];
     // The root bound is exact for a conjunction over distinct inputs; otherwise settle a rule
     // that no sample saw reach the threshold with its own search.
-    if (!st.dead && max_sampled[r] < threshold)
+    if (!st.dead && max_sampled[r] < threshold && Clock::now() < deadline)
       st.dead = prove_rule_below(model, report.rules[r], report.box, threshold, 20'000);
     st.strongest_fraction =
-        options.samples > 0 ? static_cast<double>(strongest_count[r]) / static_cast<double>(options.samples)
-                            : 0.0;
-    st.max_sampled = options.samples > 0 ? max_sampled[r] : 0.0;
+        taken > 0 ? static_cast<double>(strongest_count[r]) / static_cast<double>(taken) : 0.0;
+    st.max_sampled = taken > 0 ? max_sampled[r] : 0.0;
     st.max_sampled_at = max_at[r];
   }
   for (Pair& p : conflicting)
@@ -1164,16 +1276,22 @@ CoverageReport analyze_coverage(const EngineModel& model, const CoverageOptions&
   // that subsume each other are equivalent: only the later one is reported, as subsumed by the
   // earlier one.
   const auto valid = [](const Candidate& c) { return c.proven || c.held; };
+  // The valid (rule, by) pairs, and each rule's candidates: linear in the candidates, not
+  // quadratic (thousands of rules made this loop the analysis's longest part).
+  std::set<std::pair<std::size_t, std::size_t>> valid_pairs;
+  std::vector<std::vector<const Candidate*>> by_rule(nr);
+  for (const Candidate& c : candidates)
+    if (valid(c)) {
+      valid_pairs.insert({c.rule, c.by});
+      by_rule[c.rule].push_back(&c);
+    }
   for (std::size_t a = 0; a < nr; ++a) {
     if (report.rule_statistics[a].dead) continue;  // reported as dead already
     const Candidate* witness = nullptr;
-    for (const Candidate& c : candidates) {
-      if (c.rule != a || !valid(c)) continue;
-      const bool mutual = std::any_of(candidates.begin(), candidates.end(), [&](const Candidate& o) {
-        return o.rule == c.by && o.by == a && valid(o);
-      });
-      if (mutual && a < c.by) continue;
-      if (!witness || (c.proven && !witness->proven)) witness = &c;
+    for (const Candidate* c : by_rule[a]) {
+      const bool mutual = valid_pairs.count({c->by, a}) > 0;
+      if (mutual && a < c->by) continue;
+      if (!witness || (c->proven && !witness->proven)) witness = c;
     }
     if (witness) report.subsumed.push_back({report.rules[a], report.rules[witness->by], witness->proven});
   }

@@ -21,6 +21,7 @@
 //   ties the interval bounds to what the engine computes.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -90,10 +91,28 @@ class ActivationEvaluator {
 // ---------------------------------------------------------------------------------------------
 // Exact part
 
+// What the analysis may hold in memory: the search tree, its queue of boxes with per-rule
+// bounds, and the rule pairs of the overlap and subsumption checks (docs/reliability.md).
+inline constexpr std::size_t kDefaultCoverageMemoryBytes = std::size_t{512} << 20;  // 512 MiB
+// Rule pairs (overlap and subsumption candidates) checked at every sample, at most.
+inline constexpr std::size_t kMaxCoveragePairs = 4'000'000;
+
+// How far a long analysis has got, for a progress display: the phase ("exact", "sampled",
+// "symmetry") and the share of it done, in [0, 1].
+struct CoverageProgress {
+  std::string_view phase;
+  double fraction = 0.0;
+};
+using CoverageProgressCallback = std::function<void(const CoverageProgress&)>;
+
 struct ExactCoverageOptions {
   double threshold = 0.1;
   std::size_t box_budget = 300'000;          // activation-bound evaluations the search may spend
   double min_width_fraction = 1.0 / 1024.0;  // a dimension narrower than this part of its range is not split
+  std::size_t memory_limit_bytes = kDefaultCoverageMemoryBytes;  // the search stops (undecided) beyond it
+  // The search stops (undecided) at this point of the steady clock; default: never.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  CoverageProgressCallback progress;  // called now and then with phase "exact"
 };
 
 struct ExactCoverage {
@@ -105,6 +124,8 @@ struct ExactCoverage {
   double lowest_bound = 0.0;    // a lower bound of the strongest activation over the whole box
   std::size_t evaluations = 0;  // activation-bound evaluations spent
   bool budget_exhausted = false;
+  bool memory_exhausted = false;  // stopped at memory_limit_bytes
+  bool time_exhausted = false;    // stopped at the deadline
 
   // True if `point` lies in a box the search proved covered.
   bool proven_covered(std::span<const double> point) const;
@@ -139,6 +160,11 @@ struct CoverageOptions {
   double conflict_separation = 0.25;
   std::size_t symmetry_samples = 100'000;
   double symmetry_tolerance = 1e-6;  // asymmetry below tolerance * output range width is noise
+  // Bounds on a long analysis: wall-clock seconds for the whole of it (0: none) and memory.
+  // Reaching either ends the analysis with what it has, marked partial (CoverageReport).
+  double time_limit_s = 0.0;
+  std::size_t memory_limit_bytes = kDefaultCoverageMemoryBytes;
+  CoverageProgressCallback progress;
 };
 
 struct SampledPoint {
@@ -247,9 +273,13 @@ struct CoverageReport {
   std::vector<Subsumption> subsumed;
   std::vector<TermRef> unused_terms;
   std::optional<SymmetryReport> symmetry;  // when a mirror map was given
-  double exact_seconds = 0.0;              // wall-clock time of the exact part
-  double sampled_seconds = 0.0;            // ... of the sampling (with per-rule statistics)
-  double symmetry_seconds = 0.0;           // ... of the symmetry check
+  // The analysis stopped before it was complete (time or memory limit): its figures cover what
+  // was done (samples: the samples taken), and partial_reason says what stopped it.
+  bool partial = false;
+  std::string partial_reason;
+  double exact_seconds = 0.0;     // wall-clock time of the exact part
+  double sampled_seconds = 0.0;   // ... of the sampling (with per-rule statistics)
+  double symmetry_seconds = 0.0;  // ... of the symmetry check
 
   // The findings that `--strict` turns into a failure: a gap (exact part not proven), dead
   // rules, contradictory overlaps, subsumed rules, unused terms, rules without a mirror image,

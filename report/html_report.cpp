@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "report/detail/number.hpp"
 #include "report/svg.hpp"
@@ -72,6 +73,13 @@ std::string format_text_table(const Table& table) {
 std::string format_number(double value, int decimals) {
   if (std::isnan(value)) return "-";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  // Bounded width: a value beyond a billion (a diverging run's path length, 4.3e217 m) in
+  // fixed notation would be a 200-digit table cell.
+  if (std::fabs(value) >= 1e9) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.3e", value);
+    return buffer;
+  }
   return detail::fixed_text(value, std::clamp(decimals, 0, 12));
 }
 

@@ -510,10 +510,18 @@ struct Simulation::Impl {
 
       // Physics.
       const Vec2 before{state.x, state.y};
+      const double yaw_before = state.yaw;
       if (vehicle::step(params, state, input, *ground, dt, integrator) != vehicle::StepStatus::ok) {
         end = EndReason::Diverged;
         m.diverged_time_s = t;
         m.diverged_variable = non_finite_variable(params, state, input, *ground, dt);
+        break;
+      }
+      // Finite but beyond what a wheeled robot can do: the integration ran away.
+      if (const char* runaway = vehicle::beyond_physical_bounds(params, state)) {
+        end = EndReason::Diverged;
+        m.diverged_time_s = t;
+        m.diverged_variable = std::string(runaway) + " beyond its physical bound";
         break;
       }
       m.max_speed_mps = std::max(m.max_speed_mps, std::abs(state.u));
@@ -526,6 +534,21 @@ struct Simulation::Impl {
       if (!contacts.empty()) {
         touched_since_control = true;
         const double t_next = static_cast<double>(k + 1) * dt;
+        // One step's motion can press the footprint into the world by at most the distance its
+        // farthest point moved (plus what the last correction left). A deeper overlap did not
+        // come from driving: pushing the robot out would teleport it (a start inside a solid
+        // gave 75 000 m/s). A fault, not a collision.
+        const double swept = length(Vec2{state.x, state.y} - before) +
+                             std::abs(state.yaw - yaw_before) * footprint.bounding_radius();
+        const double deepest_possible = 2.0 * swept + params.penetration_tolerance;
+        bool teleport = false;
+        for (const Contact& c : contacts) teleport = teleport || c.depth > deepest_possible;
+        if (teleport) {
+          end = EndReason::Diverged;
+          m.diverged_time_s = t_next;
+          m.diverged_variable = "impact: an overlap deeper than one step's motion";
+          break;
+        }
         Vec2 shift{0.0, 0.0};
         for (const Contact& c : contacts) {
           m.max_penetration_m = std::max(m.max_penetration_m, c.depth);

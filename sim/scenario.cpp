@@ -1,9 +1,11 @@
 #include "sim/scenario.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <system_error>
 #include <type_traits>
@@ -11,6 +13,7 @@
 #include "common/detail/json.hpp"
 #include "common/json.hpp"
 #include "common/text_file.hpp"
+#include "control/controller.hpp"
 
 namespace fuzzynav::sim {
 
@@ -455,11 +458,91 @@ double signed_area(const std::vector<Vec2>& points) {
   return 0.5 * twice;
 }
 
+// -1, 0, +1: the turn a -> b -> c (clockwise, collinear, counter-clockwise).
+int orientation(Vec2 a, Vec2 b, Vec2 c) {
+  const double turn = cross(b - a, c - a);
+  return turn > 0.0 ? 1 : (turn < 0.0 ? -1 : 0);
+}
+
+// Whether p, collinear with a and b, lies on the segment a-b.
+bool on_segment(Vec2 a, Vec2 b, Vec2 p) {
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+         p.y <= std::max(a.y, b.y);
+}
+
+bool segments_meet(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const int o1 = orientation(a, b, c), o2 = orientation(a, b, d), o3 = orientation(c, d, a),
+            o4 = orientation(c, d, b);
+  if (o1 != o2 && o3 != o4) return true;
+  return (o1 == 0 && on_segment(a, b, c)) || (o2 == 0 && on_segment(a, b, d)) ||
+         (o3 == 0 && on_segment(c, d, a)) || (o4 == 0 && on_segment(c, d, b));
+}
+
+// The first pair of edges (i, j), i < j, of the closed polygon that meet other than at the
+// vertex two neighbouring edges share (or overlap along a line there). Edge k runs from point k
+// to point k + 1 (the last back to the first). Edges are swept in order of their smallest x,
+// so only edges whose x ranges overlap are compared.
+std::optional<std::pair<std::size_t, std::size_t>> self_intersection(const std::vector<Vec2>& points) {
+  const std::size_t n = points.size();
+  const auto from = [&](std::size_t k) { return points[k]; };
+  const auto to = [&](std::size_t k) { return points[(k + 1) % n]; };
+  std::vector<std::size_t> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::min(from(a).x, to(a).x) < std::min(from(b).x, to(b).x);
+  });
+  std::optional<std::pair<std::size_t, std::size_t>> first;
+  for (std::size_t u = 0; u < n; ++u) {
+    const std::size_t i = order[u];
+    const double max_x = std::max(from(i).x, to(i).x);
+    for (std::size_t v = u + 1; v < n; ++v) {
+      const std::size_t j = order[v];
+      if (std::min(from(j).x, to(j).x) > max_x) break;
+      const std::size_t lo = std::min(i, j), hi = std::max(i, j);
+      const bool neighbours = hi == lo + 1 || (lo == 0 && hi == n - 1);
+      if (neighbours) {
+        // Neighbours share a vertex; they are wrong only when they fold back along one line.
+        const Vec2 shared = hi == lo + 1 ? to(lo) : from(lo);
+        const Vec2 a = hi == lo + 1 ? from(lo) : to(lo);
+        const Vec2 b = hi == lo + 1 ? to(hi) : from(hi);
+        if (orientation(a, shared, b) != 0 || dot(a - shared, b - shared) <= 0.0) continue;
+      } else if (!segments_meet(from(i), to(i), from(j), to(j))) {
+        continue;
+      }
+      if (!first || std::pair(lo, hi) < *first) first = std::pair(lo, hi);
+    }
+  }
+  return first;
+}
+
 void check_polygon(const std::vector<Vec2>& points, const std::string& path, std::string_view what,
                    Context& context) {
   if (points.size() < 3) {
     context.error(path,
                   std::string(what) + " needs at least 3 points, found " + std::to_string(points.size()));
+    return;
+  }
+  // Points on one line (or repeated) have zero area and fold back on themselves: say that. A
+  // symmetric bowtie has zero signed area too, but its points are not collinear: it crosses
+  // itself, and says so.
+  std::size_t distinct = 1;
+  while (distinct < points.size() && points[distinct].x == points[0].x && points[distinct].y == points[0].y)
+    ++distinct;
+  bool collinear = true;
+  for (std::size_t k = distinct + 1; k < points.size() && collinear; ++k)
+    collinear = orientation(points[0], points[distinct], points[k]) == 0;
+  if (collinear) {
+    context.error(path, std::string(what) + " has zero area (its points are collinear or repeated)");
+    return;
+  }
+  if (const auto crossing = self_intersection(points)) {
+    const auto [i, j] = *crossing;
+    const std::size_t n = points.size();
+    context.error(common::json_pointer_join(path, i),
+                  std::string(what) + " crosses itself: its edge from point " + std::to_string(i) + " to " +
+                      std::to_string((i + 1) % n) + " meets the edge from point " + std::to_string(j) +
+                      " to " + std::to_string((j + 1) % n) +
+                      " (a polygon's edges may meet only at shared corners)");
     return;
   }
   if (std::abs(signed_area(points)) < 1e-9)
@@ -509,6 +592,19 @@ void check_scenario(const Scenario& s, Context& context) {
                                                    " s) must be a whole multiple of the physics step (" +
                                                    number_text(timing.physics_step) + " s)");
   }
+  // The controller runs every control::kControlPeriod (5 ms) on whole physics steps, and the
+  // navigator hands it a command every navigation period: a longer physics step would make the
+  // controller run late (a goal became a collision), a shorter navigation period would
+  // command it faster than it runs.
+  if (timing.physics_step > control::kControlPeriod + 1e-12)
+    context.error("/timing/physics_step", "the physics step (" + number_text(timing.physics_step) +
+                                              " s) must not exceed the controller's period (" +
+                                              number_text(control::kControlPeriod) + " s)");
+  else if (timing.navigation_period < control::kControlPeriod - 1e-12)
+    context.error("/timing/navigation_period", "the navigation period (" +
+                                                   number_text(timing.navigation_period) +
+                                                   " s) must be at least the controller's period (" +
+                                                   number_text(control::kControlPeriod) + " s)");
   if (s.sensors.nothing_seen < s.sensors.range)
     context.error("/sensors/nothing_seen",
                   "the \"nothing seen\" reading (" + number_text(s.sensors.nothing_seen) +
@@ -591,6 +687,18 @@ ScenarioLoad parse_scenario(std::string_view text, const std::string& file_name,
   }
   result.scenario = std::move(scenario);
   return result;
+}
+
+dsl::Diagnostic scenario_error_at(const std::string& file, const std::string& pointer, std::string message) {
+  common::TextFile read =
+      file.empty() ? common::TextFile{} : common::read_text_file(file, kMaxScenarioFileBytes, "scenario");
+  if (file.empty() || !read.ok()) {
+    dsl::Diagnostic d = common::file_error(file, std::move(message));
+    d.json_path = pointer;
+    return d;
+  }
+  const common::JsonIndex index(read.text);
+  return common::diagnostic_at(read.text, file, index.nearest_offset(pointer), std::move(message), pointer);
 }
 
 ScenarioLoad load_scenario(const std::filesystem::path& file) {

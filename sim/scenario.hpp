@@ -226,6 +226,12 @@ struct LocalisationSetup {
   }
 };
 
+// The physics step a run or `drive --dt` may take: below 10 us a run of minutes takes hours
+// (and the step count of a long run no longer fits), above 0.1 s the model is meaningless; with a
+// controller also at most control::kControlPeriod (5 ms, checked by the reader).
+inline constexpr double kMinPhysicsStep = 1e-5;  // s
+inline constexpr double kMaxPhysicsStep = 0.1;   // s
+
 struct Timing {
   double physics_step = 0.001;      // s
   double navigation_period = 0.05;  // s, a whole multiple of physics_step
@@ -237,7 +243,7 @@ struct Timing {
 
   template <class V>
   void serialize(V& v) {
-    v("physics_step", physics_step, Field{Limits::between(1e-5, 0.1)});
+    v("physics_step", physics_step, Field{Limits::between(kMinPhysicsStep, kMaxPhysicsStep)});
     v("navigation_period", navigation_period, Field{Limits::between(1e-4, 10.0)});
     v("time_limit", time_limit, Field{Limits::positive(1e6)});
     v("integrator", integrator);
@@ -320,6 +326,11 @@ ScenarioLoad load_scenario(const std::filesystem::path& file);
 // `base_directory` (the current directory if empty).
 ScenarioLoad parse_scenario(std::string_view text, const std::string& file_name,
                             const std::filesystem::path& base_directory = {});
+
+// An error about the scenario member at `pointer` ("/start") of the file `file`, positioned at
+// its line and column: the file is read again (bounded) to find it. Without a readable file
+// (a generated world) the diagnostic names the member by its JSON path only.
+dsl::Diagnostic scenario_error_at(const std::string& file, const std::string& pointer, std::string message);
 
 // The scenario as JSON text with every field (defaults included), in the order of
 // `serialize`. File paths are written relative to `paths_relative_to` when it is given

@@ -12,6 +12,7 @@
 #include "common/json.hpp"
 #include "common/limits.hpp"
 #include "common/text_file.hpp"
+#include "sim/world.hpp"
 
 namespace fuzzynav::sim {
 namespace {
@@ -436,6 +437,16 @@ SuiteWorlds expand_suite(const Suite& suite, const Footprint& footprint, unsigne
       job.diagnostics = std::move(load.diagnostics);
       if (!load.scenario) return;
       w.scenario = std::move(*load.scenario);
+      {
+        // As `run` refuses it: a start inside a solid, a target inside an obstacle.
+        const World world(w.scenario);
+        bool placed = true;
+        for (const PlacementError& e : placement_errors(w.scenario, world, footprint)) {
+          job.diagnostics.push_back(scenario_error_at(g.scenario, e.pointer, e.message));
+          placed = false;
+        }
+        if (!placed) return;
+      }
       if (const auto stored = stored_optimal_path_length(w.scenario)) {
         w.optimal_path_length_m = *stored;
         if (const auto path = optimal_path(w.scenario, footprint)) w.optimal_path = path->points;

@@ -6,6 +6,7 @@
 #include <boost/geometry/index/rtree.hpp>
 #include <boost/iterator/function_output_iterator.hpp>
 #include <cmath>
+#include <cstdio>
 
 namespace fuzzynav::sim {
 
@@ -503,6 +504,51 @@ std::span<const std::uint32_t> LocalQuery::near(Vec2 position) {
     ++refreshes_;
   }
   return candidates_;
+}
+
+bool point_in_obstacle(Vec2 point, const Obstacle& obstacle) {
+  if (const auto* r = std::get_if<RectangleObstacle>(&obstacle)) {
+    const Vec2 local = rotate(point - r->center, -r->angle);
+    return std::abs(local.x) <= 0.5 * r->size.x && std::abs(local.y) <= 0.5 * r->size.y;
+  }
+  if (const auto* c = std::get_if<CircleObstacle>(&obstacle)) return length(point - c->center) <= c->radius;
+  if (const auto* p = std::get_if<PolygonObstacle>(&obstacle)) return point_in_polygon(point, p->points);
+  return false;
+}
+
+std::vector<PlacementError> placement_errors(const Scenario& scenario, const World& world,
+                                             const Footprint& footprint) {
+  std::vector<PlacementError> errors;
+  const auto body_name = [&](std::uint32_t body) {
+    const std::size_t walls = scenario.walls.size();
+    return body < walls ? "wall " + std::to_string(body) : "obstacle " + std::to_string(body - walls);
+  };
+  const Pose2 start = scenario.start.pose();
+  // Overlapping outlines (a contact), or the whole footprint inside a solid (no outline met:
+  // its reference point is inside).
+  std::vector<Contact> contacts;
+  world.contacts(start, footprint, contacts);
+  std::string met;
+  if (!contacts.empty()) {
+    met = body_name(contacts.front().body);
+  } else {
+    for (std::size_t i = 0; i < scenario.obstacles.size() && met.empty(); ++i)
+      if (point_in_obstacle(start.position(), scenario.obstacles[i])) met = "obstacle " + std::to_string(i);
+  }
+  if (!met.empty()) {
+    char size[64];
+    std::snprintf(size, sizeof size, "%g m x %g m", footprint.front + footprint.rear,
+                  2.0 * footprint.half_width);
+    errors.push_back({"/start", "the robot's footprint at the start (" + std::string(size) + ") overlaps " +
+                                    met + ": the robot must start clear of every wall and obstacle"});
+  }
+  for (std::size_t i = 0; i < scenario.obstacles.size(); ++i)
+    if (point_in_obstacle(scenario.target, scenario.obstacles[i])) {
+      errors.push_back(
+          {"/target", "the target lies inside obstacle " + std::to_string(i) + ": it cannot be reached"});
+      break;
+    }
+  return errors;
 }
 
 }  // namespace fuzzynav::sim

@@ -151,4 +151,18 @@ class LocalQuery {
 // Whether `point` lies inside the polygon (even-odd rule; points on an edge may go either way).
 bool point_in_polygon(Vec2 point, std::span<const Vec2> polygon);
 
+// Whether `point` lies inside the solid obstacle (a rectangle, circle or polygon).
+bool point_in_obstacle(Vec2 point, const Obstacle& obstacle);
+
+// What is wrong with where a scenario puts the robot: the footprint at the start pose touches or
+// overlaps a wall or an obstacle (a robot inside a solid would be pushed out by the impact
+// model, teleported), or the target lies inside an obstacle. Each names the scenario member
+// ("/start", "/target") and says what it meets. `world` must have been built from `scenario`.
+struct PlacementError {
+  std::string pointer;
+  std::string message;
+};
+std::vector<PlacementError> placement_errors(const Scenario& scenario, const World& world,
+                                             const Footprint& footprint);
+
 }  // namespace fuzzynav::sim

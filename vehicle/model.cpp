@@ -260,6 +260,15 @@ bool is_finite(const State& s) {
          std::isfinite(s.omega_left) && std::isfinite(s.caster_front) && std::isfinite(s.caster_rear);
 }
 
+const char* beyond_physical_bounds(const Params& p, const State& s) {
+  if (!(std::abs(s.u) <= kMaxPlausibleSpeed)) return "u";
+  if (!(std::abs(s.v) <= kMaxPlausibleSpeed)) return "v";
+  if (!(std::abs(s.r) <= kMaxPlausibleYawRate)) return "r";
+  if (!(std::abs(s.omega_right) * p.wheel_radius <= kMaxPlausibleRimSpeed)) return "omega_right";
+  if (!(std::abs(s.omega_left) * p.wheel_radius <= kMaxPlausibleRimSpeed)) return "omega_left";
+  return nullptr;
+}
+
 StepStatus step(const Params& p, State& state, const Input& input, const Ground& ground, double dt,
                 Integrator integrator) {
   if (!std::isfinite(input.omega_right) || !std::isfinite(input.omega_left) || !std::isfinite(dt) ||

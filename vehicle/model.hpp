@@ -99,6 +99,17 @@ inline StepStatus step(const Params& params, State& state, const Input& input, c
 
 bool is_finite(const State& state);
 
+// Physical bounds of a wheeled robot's state (docs/model.md, "Plausible values"): beyond them
+// the integration has run away although every number is still finite (a run that reported
+// 4.3e217 m of path). 100 m/s forward or sideways, 100 rad/s of yaw rate, 200 m/s at a wheel's
+// rim.
+inline constexpr double kMaxPlausibleSpeed = 100.0;     // m/s
+inline constexpr double kMaxPlausibleYawRate = 100.0;   // rad/s
+inline constexpr double kMaxPlausibleRimSpeed = 200.0;  // m/s
+// The first state variable beyond its bound ("u", "v", "r", "omega_right", "omega_left"), or
+// nullptr when the state is within them.
+const char* beyond_physical_bounds(const Params& params, const State& state);
+
 // Kinetic energy of the body and the wheels (the casters are massless), J.
 double kinetic_energy(const Params& params, const State& state);
 // Potential energy on the ground's plane relative to the origin, J.

@@ -13,6 +13,7 @@
 #include "dsl/detail/membership.hpp"
 #include "dsl/detail/numbers.hpp"
 #include "dsl/detail/rule_compile.hpp"
+#include "dsl/rulebase.hpp"
 #include "fuzzy_engine/names.hpp"
 
 namespace fuzzynav::dsl::detail {
@@ -269,6 +270,11 @@ class Compiler {
         if (*low > *high)
           d_.error(v.range->first.where, "range minimum " + v.range->first.value +
                                              " must be less than the maximum " + v.range->second.value);
+        else if (!std::isfinite(*high - *low))
+          // -1e308 1e308: every sample, normalisation and plot divides by the width: all NaN.
+          d_.error(v.range->first.where, "range " + v.range->first.value + " " + v.range->second.value +
+                                             " is wider than a double can hold (its width overflows to "
+                                             "infinity): give a range whose width is a finite number");
         else if (*low == *high)
           d_.warning(v.range->first.where,
                      "range " + v.range->first.value + " " + v.range->second.value +
@@ -537,10 +543,13 @@ class Compiler {
       }
       if (spec.resolution) {
         const auto n = parse_integer(spec.resolution->value);
-        if (!n || *n < 1 || *n > 100'000'000) {
-          d_.error(spec.resolution->where, "resolution of " + spec.name.value +
-                                               " must be a whole number from 1 to 100000000, found " +
-                                               quote_token(spec.resolution->value));
+        if (!n || *n < 1 || *n > kMaxResolution) {
+          // The limit of dsl/rulebase.hpp, here where the number is written (the check after
+          // compilation has no position).
+          d_.error(spec.resolution->where,
+                   "resolution of " + spec.name.value + " must be a whole number from 1 to " +
+                       std::to_string(kMaxResolution) + " (docs/reliability.md), found " +
+                       quote_token(spec.resolution->value));
           return std::nullopt;
         }
         result.resolution = static_cast<int>(*n);

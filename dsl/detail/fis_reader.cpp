@@ -239,8 +239,16 @@ class FisReader {
     }
     const auto* raw = boost::get<fis_ast::Raw>(&located->value->get());
     const auto n = raw ? parse_integer(raw->text) : std::nullopt;
-    if (!n || *n < 0 || *n > 100000) {
+    if (!n || *n < 0) {
       d_.error(at(*located->line), key + " must be a whole number (e.g. " + key + "=2)");
+      return std::nullopt;
+    }
+    // A count beyond every limit of the format (docs/reliability.md: 1000 variables, 1000
+    // terms each, 100000 rules) is refused as too large, not as "not a whole number".
+    constexpr long long kMaxCount = 100000;
+    if (*n > kMaxCount) {
+      d_.error(at(*located->line), key + "=" + std::to_string(*n) + " is more than the limit of " +
+                                       std::to_string(kMaxCount) + " (docs/reliability.md)");
       return std::nullopt;
     }
     return n;

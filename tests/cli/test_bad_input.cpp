@@ -839,18 +839,36 @@ TEST_CASE("bad input: an output that cannot be written is an error naming it, an
   CHECK(names == std::vector<std::string>{"a_file", "target.json"});
 }
 
-// A vehicle the reader accepts (every value positive) but whose integration blows up: a 1 mg
-// robot under the kinematic controller at 1 ms. The run must end as "diverged" with the time
-// and the variable, and write no NaN or infinity anywhere (issue 10, numerical safety).
+// A vehicle and a rulebase the readers accept, each value plausible on its own (0.5 m wheels,
+// 10 kN m motors, a navigator that asks for 950 m/s), whose wheels run away: the run must end
+// as "diverged" with the time and the variable (beyond its physical bound), and write no NaN or
+// infinity anywhere (issue 10, numerical safety). A 1 mg robot, which blew the integration up,
+// is refused by the vehicle reader now (issue 19).
 TEST_CASE("bad input: a run that diverges ends as 'diverged' and writes no NaN or infinity",
           "[cli][bad-input]") {
   const fs::path work = fresh_directory("diverge");
-  const fs::path vehicle = work / "one_milligram.json";
-  write_text(vehicle, replaced(read_text(source_dir() + "/" + kVehicle), "\"mass\": {\"value\": 20,",
-                               "\"mass\": {\"value\": 1e-6,"));
+  const fs::path vehicle = work / "runaway.json";
+  write_text(
+      vehicle,
+      replaced(replaced(read_text(source_dir() + "/" + kVehicle), "\"wheel_radius\": {\"value\": 0.05,",
+                        "\"wheel_radius\": {\"value\": 0.5,"),
+               "\"motor_torque_limit\": {\"value\": 3.0,", "\"motor_torque_limit\": {\"value\": 10000,"));
+  std::string fast;
+  for (const char* input :
+       {"course", "proximityFwd", "proximityBck", "proximityRgt", "proximityLft", "motion"})
+    fast += std::string("InputVariable: ") + input + "\n  range: -3 3\n  term: ALL Rectangle -4 4\n";
+  fast +=
+      "OutputVariable: speed\n  range: 0 1000\n  default: 0\n  aggregation: Maximum\n  defuzzifier: Centroid "
+      "100\n"
+      "  term: FAST Triangle 900 950 1000\nOutputVariable: yawrate\n  range: -1 1\n  default: 0\n"
+      "  aggregation: Maximum\n  defuzzifier: Centroid 100\n  term: ZERO Triangle -0.1 0 0.1\n"
+      "RuleBlock: r\n  conjunction: Minimum\n  implication: Minimum\n"
+      "  rule: if course is ALL and proximityFwd is ALL and proximityBck is ALL and proximityRgt is ALL and "
+      "proximityLft is ALL and motion is ALL then speed is FAST and yawrate is ZERO\n";
+  write_text(work / "fast.fll", fast);
   nlohmann::json s = nlohmann::json::parse(read_text(source_dir() + "/" + kScenario));
   s["vehicle"] = vehicle.string();
-  s["rulebase"] = source_dir() + "/" + kRulebase;
+  s["rulebase"] = (work / "fast.fll").string();
   write_text(work / "scenario.json", s.dump(2));
   const fs::path out = work / "out";
   const RunResult r = run_fuzzynav(

@@ -186,10 +186,18 @@ TEST_CASE("drive: a vehicle that diverges stops at the divergence with a finite 
   std::stringstream text;
   text << in.rdbuf();
   std::string content = text.str();
-  const std::string from = "\"mass\": {\"value\": 20,";
-  REQUIRE(content.find(from) != std::string::npos);
-  content.replace(content.find(from), from.size(), "\"mass\": {\"value\": 1e-6,");
-  const auto vehicle = dir / "one_milligram.json";
+  // A vehicle the reader accepts (every value plausible on its own: 0.5 m wheels, 10 kN m
+  // motors) whose wheels run away under a full command: beyond 200 m/s at the rim the drive
+  // stops as diverged (vehicle::beyond_physical_bounds). A 1 mg robot, which blew up the
+  // integration, is refused by the reader now.
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"\"wheel_radius\": {\"value\": 0.05,",
+                                            "\"wheel_radius\": {\"value\": 0.5,"},
+        {"\"motor_torque_limit\": {\"value\": 3.0,", "\"motor_torque_limit\": {\"value\": 10000,"}}) {
+    REQUIRE(content.find(from) != std::string::npos);
+    content.replace(content.find(from), from.size(), to);
+  }
+  const auto vehicle = dir / "runaway.json";
   std::ofstream(vehicle) << content;
   // sim::non_finite_variable's names (sim/run.hpp).
   const std::vector<std::string> variables = {"x",
@@ -207,9 +215,8 @@ TEST_CASE("drive: a vehicle that diverges stops at the divergence with a finite 
                                               "ground",
                                               "state",
                                               "tire forces"};
-  const std::vector<std::vector<std::string>> modes = {
-      {"--wheels", "20,20"},
-      {"--controller", "kinematic", "--ref", "1,0.5", "--plot", (dir / "plot.svg").string()}};
+  const std::vector<std::vector<std::string>> modes = {{"--wheels", "1000,1000"},
+                                                       {"--wheels", "-1000,900", "--integrator", "rk4"}};
   for (const auto& mode : modes) {
     const auto out = dir / mode[1];
     std::vector<std::string> args = {"drive", vehicle.string(), "--time", "2", "--out", out.string()};
@@ -226,10 +233,14 @@ TEST_CASE("drive: a vehicle that diverges stops at the divergence with a finite 
     const double diverged_time = std::stod(r.err.substr(at + lead.size()));
     CHECK(diverged_time >= 0.0);
     CHECK(diverged_time < 2.0);  // it did stop early
-    const std::size_t named = r.err.find("(non-finite ");
+    // "(non-finite VARIABLE)" or "(VARIABLE beyond its physical bound)".
+    const std::size_t named = r.err.find(" s (", at);
     REQUIRE(named != std::string::npos);
-    const std::size_t name_start = named + std::string("(non-finite ").size();
-    const std::string variable = r.err.substr(name_start, r.err.find(')', name_start) - name_start);
+    std::string variable = r.err.substr(named + 4, r.err.find(')', named) - named - 4);
+    if (variable.rfind("non-finite ", 0) == 0) variable.erase(0, 11);
+    const std::string bound = " beyond its physical bound";
+    if (variable.size() > bound.size() && variable.substr(variable.size() - bound.size()) == bound)
+      variable.resize(variable.size() - bound.size());
     CHECK(std::find(variables.begin(), variables.end(), variable) != variables.end());
 
     const std::regex non_finite("nan|inf", std::regex::icase);

@@ -3,8 +3,12 @@
 // (docs/reliability.md lists the classes). The first round is test_bad_input.cpp.
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -242,4 +246,193 @@ TEST_CASE("reliability: numbers and lists on the command line are checked, never
   CHECK(n.err.find("from 1 to 1000000") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "m.json"));
   CHECK_FALSE(fs::exists(dir / "b"));
+}
+
+namespace {
+
+// The S-bend scenario with `edit` applied, written to DIR/NAME; paths made absolute.
+fs::path edited_scenario(const fs::path& dir, const std::string& name,
+                         const std::function<void(nlohmann::json&)>& edit) {
+  const fs::path source = fs::path(fuzzynav::test::source_dir()) / "scenarios" / "paper_s_bend_low_mu.json";
+  nlohmann::json scenario = nlohmann::json::parse(read_text(source));
+  for (const char* key : {"rulebase", "vehicle"})
+    if (scenario.contains(key))
+      scenario[key] = (source.parent_path() / scenario[key].get<std::string>()).string();
+  edit(scenario);
+  const fs::path file = dir / name;
+  write_text(file, scenario.dump(2));
+  return file;
+}
+
+}  // namespace
+
+TEST_CASE("reliability: a start inside a solid or a target inside an obstacle is refused at its position",
+          "[cli][reliability]") {
+  const fs::path dir = fresh_directory("placement");
+  const auto ring = edited_scenario(dir, "ring.json", [](nlohmann::json& s) {
+    s["obstacles"].push_back(
+        {{"type", "circle"},
+         {"center",
+          s["start"].is_object() ? nlohmann::json::array({s["start"]["x"], s["start"]["y"]}) : s["start"]},
+         {"radius", 1e5}});
+  });
+  const auto post = edited_scenario(dir, "post.json", [](nlohmann::json& s) {
+    s["obstacles"].push_back({{"type", "circle"},
+                              {"center", {s["start"]["x"].get<double>() + 0.2, s["start"]["y"]}},
+                              {"radius", 0.1}});
+  });
+  const auto target = edited_scenario(dir, "target.json", [](nlohmann::json& s) {
+    s["obstacles"].push_back({{"type", "rectangle"}, {"center", s["target"]}, {"size", {0.5, 0.5}}});
+  });
+  for (const auto& [file, member] :
+       std::vector<std::pair<fs::path, std::string>>{{ring, "start"}, {post, "start"}, {target, "target"}}) {
+    INFO(file.string());
+    for (const std::string command : {"run", "compare"}) {
+      const auto r = run_fuzzynav({command, file.string(), "--out", (dir / ("out_" + command)).string()});
+      CHECK(r.exit_code == 1);
+      CHECK(r.err.find("(at /" + member + ")") != std::string::npos);
+      // FILE:LINE:COL: the member's position in the file.
+      CHECK(std::regex_search(r.err, std::regex("^" + file.string() + ":[0-9]+:[0-9]+: error: ")));
+      CHECK_FALSE(fs::exists(dir / ("out_" + command)));
+    }
+  }
+}
+
+TEST_CASE("reliability: timing, polygons and physics steps outside what the loop can run are refused",
+          "[cli][reliability]") {
+  const fs::path dir = fresh_directory("timing");
+  const auto slow =
+      edited_scenario(dir, "slow.json", [](nlohmann::json& s) { s["timing"]["physics_step"] = 0.01; });
+  const auto r = run_fuzzynav({"run", slow.string(), "--out", (dir / "o").string()});
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("must not exceed the controller's period (0.005 s)") != std::string::npos);
+  CHECK(r.err.find("(at /timing/physics_step)") != std::string::npos);
+  // A symmetric bowtie: zero signed area, but the reason is that it crosses itself.
+  const auto bowtie = edited_scenario(dir, "bowtie.json", [](nlohmann::json& s) {
+    s["obstacles"].push_back({{"type", "polygon"}, {"points", {{10, 1}, {11, 2}, {11, 1}, {10, 2}}}});
+  });
+  const auto b = run_fuzzynav({"run", bowtie.string(), "--dump-scenario"});
+  CHECK(b.exit_code == 1);
+  CHECK(b.err.find("crosses itself: its edge from point 0 to 1 meets the edge from point 2 to 3") !=
+        std::string::npos);
+  // drive: the scenario format's physics-step limits.
+  for (const std::string dt : {"1e-19", "1e-9"}) {
+    const auto d = run_fuzzynav({"drive", "scenarios/vehicles/robulab10.json", "--wheels", "20,20", "--time",
+                                 "1", "--dt", dt, "--out", (dir / "d").string()});
+    CHECK(d.exit_code == 2);
+    CHECK(d.err.find("--dt must be in [1e-05, 0.1] s") != std::string::npos);
+  }
+  const auto closed = run_fuzzynav({"drive", "scenarios/vehicles/robulab10.json", "--controller", "dynamic",
+                                    "--ref", "1,0", "--dt", "0.01", "--out", (dir / "d").string()});
+  CHECK(closed.exit_code == 2);
+  CHECK(closed.err.find("at most the controller's period") != std::string::npos);
+}
+
+TEST_CASE("reliability: non-physical vehicles and ranges too wide for a double are refused",
+          "[cli][reliability]") {
+  const fs::path dir = fresh_directory("physics");
+  std::string vehicle =
+      read_text(fs::path(fuzzynav::test::source_dir()) / "scenarios/vehicles/robulab10.json");
+  const std::string inertia = "\"yaw_inertia\": {\"value\": ";
+  const std::size_t at = vehicle.find(inertia);
+  REQUIRE(at != std::string::npos);
+  const std::size_t end = vehicle.find(',', at);
+  vehicle.replace(at, end - at, inertia + "1e-12");
+  write_text(dir / "light.json", vehicle);
+  const auto v = run_fuzzynav({"drive", (dir / "light.json").string(), "--wheels", "20,20", "--time", "1",
+                               "--out", (dir / "d").string()});
+  CHECK(v.exit_code == 1);
+  CHECK(v.err.find("yaw_inertia") != std::string::npos);
+  CHECK(v.err.find("is not plausible for a wheeled robot") != std::string::npos);
+  CHECK(std::regex_search(v.err, std::regex("light\\.json:[0-9]+:[0-9]+: error: ")));
+  // The unit the program compared is in the message (the file gives milliseconds).
+  std::string step = read_text(fs::path(fuzzynav::test::source_dir()) / "scenarios/vehicles/robulab10.json");
+  const std::string ms = "\"time_step\": {\"value\": 1,";
+  REQUIRE(step.find(ms) != std::string::npos);
+  step.replace(step.find(ms), ms.size(), "\"time_step\": {\"value\": 1e9,");
+  write_text(dir / "step.json", step);
+  const auto t =
+      run_fuzzynav({"drive", (dir / "step.json").string(), "--wheels", "1,1", "--out", (dir / "d").string()});
+  CHECK(t.exit_code == 1);
+  CHECK(t.err.find("must be in (0, 0.1] s, got 1e+06 s") != std::string::npos);
+
+  write_text(dir / "wide.fll",
+             "InputVariable: x\n  range: -1e308 1e308\n  term: A Triangle -1 0 1\n"
+             "OutputVariable: y\n  range: 0 1\n  default: nan\n  defuzzifier: Centroid 100\n"
+             "  term: B Triangle 0 0.5 1\nRuleBlock: r\n  rule: if x is A then y is B\n");
+  const auto w = run_fuzzynav({"validate", (dir / "wide.fll").string()});
+  CHECK(w.exit_code == 1);
+  CHECK(w.err.find("wide.fll:2:10: error: range -1e308 1e308 is wider than a double can hold") !=
+        std::string::npos);
+}
+
+TEST_CASE("reliability: messages name the real limit and the position", "[cli][reliability]") {
+  const fs::path dir = fresh_directory("messages");
+  for (const std::string resolution : {"100000001", "2000000"}) {
+    write_text(dir / "res.fll",
+               "InputVariable: x\n  range: 0 1\n  term: A Triangle 0 0.5 1\n"
+               "OutputVariable: y\n  range: 0 1\n  default: nan\n  defuzzifier: Centroid " +
+                   resolution +
+                   "\n  term: B Triangle 0 0.5 1\nRuleBlock: r\n  rule: if x is A then y is B\n");
+    const auto r = run_fuzzynav({"validate", (dir / "res.fll").string()});
+    CHECK(r.exit_code == 1);
+    CHECK(
+        r.err.find("res.fll:7:25: error: resolution of Centroid must be a whole number from 1 to 1000000") !=
+        std::string::npos);
+  }
+  write_text(dir / "many.fis", "[System]\nName='many'\nType='mamdani'\nNumInputs=1000000\nNumOutputs=1\n");
+  const auto fis = run_fuzzynav({"validate", (dir / "many.fis").string()});
+  CHECK(fis.exit_code == 1);
+  CHECK(fis.err.find("NumInputs=1000000 is more than the limit of 100000") != std::string::npos);
+}
+
+TEST_CASE("reliability: test-mf refuses conditions and sweeps that can check nothing", "[cli][reliability]") {
+  const fs::path dir = fresh_directory("test_mf");
+  const std::string inputs =
+      "\"inputs\": {\"course\": 0, \"proximityFwd\": 3, \"proximityBck\": 3, \"proximityRgt\": 3, "
+      "\"proximityLft\": 3, \"motion\": 1}";
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"nan.json", "{\"cases\": [{\"name\": \"x\", " + inputs + ", \"expect\": {\"speed\": \"<= nan\"}}]}"},
+      {"empty.json", "{\"cases\": []}"},
+      {"sweep.json", "{\"cases\": [{\"name\": \"x\", " + inputs +
+                         ", \"sweep\": {\"variable\": \"course\", \"from\": 1e308, \"to\": -1e308, "
+                         "\"steps\": 3}, \"expect\": {\"speed\": \">= 0\"}}]}"},
+  };
+  for (const auto& [name, text] : files) {
+    INFO(name);
+    write_text(dir / name, text);
+    const auto r = run_fuzzynav({"test-mf", kRulebase, (dir / name).string()});
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.rfind((dir / name).string() + ":1:", 0) == 0);
+  }
+}
+
+TEST_CASE("reliability: coverage of a huge rulebase is bounded in time and marked partial",
+          "[cli][reliability]") {
+  const fs::path dir = fresh_directory("coverage");
+  // One input, 1000 terms, 1000 rules: inside every limit of the format; took 827 s before.
+  std::string fll = "InputVariable: x\n  range: 0 1000\n";
+  for (int k = 0; k < 1000; ++k)
+    fll += "  term: T" + std::to_string(k) + " Triangle " + std::to_string(k - 1) + " " + std::to_string(k) +
+           " " + std::to_string(k + 1) + "\n";
+  fll +=
+      "OutputVariable: y\n  range: 0 1\n  default: nan\n  aggregation: Maximum\n  defuzzifier: Centroid 100\n"
+      "  term: LOW Triangle 0 0.25 0.5\n  term: HIGH Triangle 0.5 0.75 1\n"
+      "RuleBlock: r\n  conjunction: Minimum\n  implication: Minimum\n";
+  for (int k = 0; k < 1000; ++k)
+    fll += "  rule: if x is T" + std::to_string(k) + " then y is " + (k % 2 ? "HIGH" : "LOW") + "\n";
+  write_text(dir / "huge.fll", fll);
+  const auto r = run_fuzzynav({"validate", (dir / "huge.fll").string(), "--coverage", "--json",
+                               "--time-limit", "1", "--samples", "100000000"});
+  INFO(r.err);
+  CHECK(r.exit_code == 0);  // a partial result is a warning (exit 1 with --strict)
+  const auto report = nlohmann::json::parse(r.out);
+  const auto& coverage = report.at("files").at(0).at("coverage");
+  CHECK(coverage["partial"] == true);
+  CHECK(coverage["partial_reason"].get<std::string>().find("time limit (1 s)") != std::string::npos);
+  CHECK(coverage["sampled"]["samples"].get<long long>() < 100000000);
+  const auto big_budget =
+      run_fuzzynav({"validate", (dir / "huge.fll").string(), "--coverage", "--budget", "100000000"});
+  CHECK(big_budget.exit_code == 2);
+  CHECK(big_budget.err.find("from 0 to 10000000") != std::string::npos);
 }

@@ -104,7 +104,8 @@ TEST_CASE("validate --coverage: a negative seed or sample count is a usage error
         run_fuzzynav({"validate", "tests/cli/data/rodic_mester_frozen.fll", "--coverage", flag, "-1"});
     INFO(flag << ": " << r.err);
     CHECK(r.exit_code == 2);
-    CHECK(r.err.find("fuzzynav validate: error: " + flag + ": must be a whole number >= 0, got -1") !=
-          std::string::npos);
+    // "must be a whole number >= 0" or, for a count with limits, "... from MIN to MAX".
+    CHECK(r.err.find("fuzzynav validate: error: " + flag + ": must be a whole number ") != std::string::npos);
+    CHECK(r.err.find(", got -1") != std::string::npos);
   }
 }

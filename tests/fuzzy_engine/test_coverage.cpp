@@ -11,6 +11,15 @@ using namespace fuzzynav::fuzzy;
 
 namespace {
 
+// The exact part's options: threshold, budget and resolution, the rest default.
+ExactCoverageOptions exact_options(double threshold, std::size_t budget, double min_width_fraction) {
+  ExactCoverageOptions options;
+  options.threshold = threshold;
+  options.box_budget = budget;
+  options.min_width_fraction = min_width_fraction;
+  return options;
+}
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 InputVariable input(std::string name, double lo, double hi, std::vector<Term> terms) {
@@ -77,7 +86,7 @@ EngineModel gap_model() {
 
 TEST_CASE("the exact part brackets a known gap", "[coverage]") {
   const EngineModel m = gap_model();
-  const ExactCoverage exact = exact_coverage(m, {0.1, 100'000, 1.0 / 1024});
+  const ExactCoverage exact = exact_coverage(m, exact_options(0.1, 100'000, 1.0 / 1024));
   CHECK_FALSE(exact.proven);
   CHECK_FALSE(exact.budget_exhausted);
   // Proven-uncovered boxes lie inside the gap; with the undecided ones they cover all of it.
@@ -116,14 +125,14 @@ TEST_CASE("complementary terms are proven to cover the box", "[coverage]") {
       {input("d", 0, 3, {{"NEAR", Gaussian{0, 0.5}}}), input("c", -1, 1, {{"ANY", Constant{1.0}}})},
       {output("v", 0, 1, {{"SLOW", Gaussian{0.2, 0.1}}, {"FAST", Gaussian{0.8, 0.1}}})},
       {rule({is(0, 0), is(1, 0)}, {is(0, 0)}), rule({is(0, 0, {Hedge::Not})}, {is(0, 1)})});
-  const ExactCoverage exact = exact_coverage(m, {0.45, 100'000, 1.0 / 1024});
+  const ExactCoverage exact = exact_coverage(m, exact_options(0.45, 100'000, 1.0 / 1024));
   CHECK(exact.proven);
   CHECK(exact.uncovered.empty());
   CHECK(exact.undecided.empty());
   CHECK(exact.lowest_bound >= 0.45);
   CHECK(exact.tree.size() > 1);  // it had to split
   // At exactly 0.5 the crossing point itself has strength 0.5: not provable, never uncovered.
-  const ExactCoverage at_half = exact_coverage(m, {0.5, 20'000, 1.0 / 1024});
+  const ExactCoverage at_half = exact_coverage(m, exact_options(0.5, 20'000, 1.0 / 1024));
   CHECK_FALSE(at_half.proven);
   CHECK(at_half.uncovered.empty());
 }
@@ -135,7 +144,7 @@ TEST_CASE("every sampled point below the threshold lies in a reported box", "[co
                   input("b", 0, 3, {{"N", Gaussian{0, 0.8}}})},
                  {output("y", 0, 1, {{"A", Gaussian{0.3, 0.1}}, {"B", Gaussian{0.7, 0.1}}})},
                  {rule({is(0, 0), is(1, 0)}, {is(0, 0)}), rule({is(0, 1)}, {is(0, 1)})});
-  const ExactCoverage exact = exact_coverage(m, {0.3, 50'000, 1.0 / 256});
+  const ExactCoverage exact = exact_coverage(m, exact_options(0.3, 50'000, 1.0 / 256));
   const ActivationEvaluator evaluator(m, active_rules(m));
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> ua(-2, 2), ub(0, 3);
@@ -209,7 +218,7 @@ TEST_CASE("disabled rules and blocks take no part", "[coverage]") {
   EngineModel m = gap_model();
   m.rule_blocks[0].rules[1].enabled = false;
   CHECK(active_rules(m).size() == 1);
-  const ExactCoverage exact = exact_coverage(m, {0.1, 100'000, 1.0 / 1024});
+  const ExactCoverage exact = exact_coverage(m, exact_options(0.1, 100'000, 1.0 / 1024));
   // Without HIGH everything above 3.6 is uncovered.
   CHECK(exact.uncovered_fraction + exact.undecided_fraction >= 0.64 - 1e-9);
   m.rule_blocks[0].enabled = false;
@@ -401,7 +410,7 @@ TEST_CASE("the sampled degrees are the engine's, and agree with the antecedent e
 }
 
 TEST_CASE("status_at names the leaf's verdict", "[coverage]") {
-  const ExactCoverage exact = exact_coverage(gap_model(), {0.1, 100'000, 1.0 / 1024});
+  const ExactCoverage exact = exact_coverage(gap_model(), exact_options(0.1, 100'000, 1.0 / 1024));
   using Status = ExactCoverage::Node::Status;
   CHECK(exact.status_at(std::vector<double>{1.0}) == Status::Covered);
   CHECK(exact.status_at(std::vector<double>{5.0}) == Status::Uncovered);
