@@ -28,8 +28,8 @@ namespace fuzzynav::experiment {
 // What every run of an experiment shares (const; must outlive the runs).
 struct BatchContext {
   const vehicle::Params* vehicle = nullptr;
-  const fuzzy::Evaluator* navigator = nullptr;  // a prototype: each run clones it
-  sim::NavigatorBinding binding;
+  const fuzzy::Evaluator* navigator = nullptr;  // the rulebase's evaluator, a prototype: each run clones it
+  const nav::Navigator* navigation = nullptr;   // the compiled navigator (features, outputs, layers)
   sim::EngineKind engine = sim::EngineKind::Native;
   double nominal_speed = sim::kNominalSpeed;
   // The inputs a run's metrics depend on besides the world (the rulebase file's text, the

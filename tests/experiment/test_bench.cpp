@@ -61,10 +61,11 @@ TEST_CASE("experiment: a suite run in memory gives bench's records, on any numbe
   // A navigator built in memory from the same model (as tune builds each candidate) with the
   // fingerprint of the same file text: the same records, fingerprints included.
   const auto evaluator = fuzzynav::fuzzy::make_evaluator("native", *inputs->rulebase.model);
-  const BatchContext context = make_context(
-      inputs->vehicle, *evaluator, inputs->context.binding, fuzzynav::sim::EngineKind::Native,
-      inputs->suite.nominal_speed,
-      fingerprint_inputs(slurp(inputs->rulebase.path), inputs->vehicle, fuzzynav::sim::EngineKind::Native));
+  const BatchContext context =
+      make_context(inputs->vehicle, *evaluator, *inputs->context.navigation,
+                   fuzzynav::sim::EngineKind::Native, inputs->suite.nominal_speed,
+                   fingerprint_inputs(slurp(inputs->rulebase.path), inputs->vehicle,
+                                      fuzzynav::sim::EngineKind::Native, *inputs->context.navigation));
   const std::vector<RunRecord> in_memory = run_records(plan->worlds, plan->runs, context, 2);
   CHECK(comparable(in_memory) == comparable(one));
 
