@@ -275,6 +275,8 @@ const CommandRegistration registration{Command{
                      "Floor friction in " + mu_range_text() +
                          ": the floor gets M and every zone's mu is scaled by M / the floor's mu");
       sub.add_option("--rulebase", o->overrides.rulebase, "Rulebase file (default: the scenario's)");
+      sub.add_option("--vehicle", o->overrides.vehicle,
+                     "Vehicle file (default: the scenario's, else Table A1)");
       sub.add_option("--engine", o->overrides.engine,
                      "Fuzzy engine: native or fuzzylite (default: the scenario's)");
       sub.add_option("--integrator", o->overrides.integrator,

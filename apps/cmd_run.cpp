@@ -67,6 +67,7 @@ std::optional<sim::Scenario> load_resolved_scenario(const std::string& path, con
   for (const auto& [name, kind] : sim::integrator_names())
     if (name == o.integrator) scenario.timing.integrator = kind;
   if (!o.rulebase.empty()) scenario.rulebase = o.rulebase;
+  if (!o.vehicle.empty()) scenario.vehicle = o.vehicle;
   if (o.mu) sim::apply_mu_override(scenario, *o.mu);
   return scenario;
 }
@@ -154,6 +155,8 @@ const CommandRegistration registration{Command{
       sub.add_option("--controller", o->overrides.controller,
                      "kinematic or dynamic (default: the scenario's)");
       sub.add_option("--rulebase", o->overrides.rulebase, "Rulebase file (default: the scenario's)");
+      sub.add_option("--vehicle", o->overrides.vehicle,
+                     "Vehicle file (default: the scenario's, else Table A1)");
       sub.add_option("--mu", o->overrides.mu,
                      "Floor friction in " + mu_range_text() +
                          ": the floor gets M and every zone's mu is scaled by M / the floor's mu");

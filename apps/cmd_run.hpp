@@ -21,6 +21,7 @@ namespace fuzzynav::app {
 struct RunOverrides {
   std::string controller;  // empty: the scenario's
   std::string rulebase;    // empty: the scenario's
+  std::string vehicle;     // empty: the scenario's
   std::string engine;      // empty: the scenario's
   std::string integrator;  // empty: the scenario's
   std::optional<double> mu;

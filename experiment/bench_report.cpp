@@ -122,26 +122,27 @@ void write_bench_outputs(const std::filesystem::path& directory, std::vector<Run
     by_difficulty.numeric.push_back(true);
     by_difficulty.numeric.push_back(true);
   }
-  report::LineChart success_chart, score_chart;
+  // Categorical buckets: bars, one per configuration in each bucket.
+  report::BarChart success_chart, score_chart;
   success_chart.title = "Success rate by difficulty";
   score_chart.title = "Mean score by difficulty";
-  for (report::LineChart* chart : {&success_chart, &score_chart}) {
-    chart->x = {"difficulty bucket (table order)", "", report::Range{0.0, buckets.size() + 1.0}};
+  for (report::BarChart* chart : {&success_chart, &score_chart}) {
+    chart->category_label = "difficulty";
+    chart->categories = buckets;
     chart->y = {chart == &success_chart ? "success rate" : "mean score", "",
                 report::Range{0.0, chart == &success_chart ? 1.0 : 0.5}};
+    chart->value_decimals = 2;
   }
   for (std::size_t k = 0; k < keys.size(); ++k) {
-    report::Series success{
-        configuration_name(keys[k]), {}, configuration_colours()[k % 8], 1.8, report::LineStyle::Solid};
-    report::Series score = success;
+    report::BarSeries success{configuration_name(keys[k]), configuration_colours()[k % 8], {}};
+    report::BarSeries score = success;
     for (std::size_t b = 0; b < buckets.size(); ++b) {
       Rates rates;
       for (const RunRecord& r : records)
         if (r.controller == keys[k].controller && r.mu == keys[k].mu && r.difficulty == buckets[b])
           rates.add(r);
-      success.points.push_back(
-          {b + 1.0, rates.runs ? static_cast<double>(rates.successes) / rates.runs : NAN});
-      score.points.push_back({b + 1.0, rates.runs ? rates.mean_score() : NAN});
+      success.values.push_back(rates.runs ? static_cast<double>(rates.successes) / rates.runs : NAN);
+      score.values.push_back(rates.runs ? rates.mean_score() : NAN);
     }
     success_chart.series.push_back(std::move(success));
     score_chart.series.push_back(std::move(score));
@@ -162,8 +163,12 @@ void write_bench_outputs(const std::filesystem::path& directory, std::vector<Run
   }
   html.add_heading("Success and score by difficulty");
   html.add_table(by_difficulty, "The suite's difficulty labels, in the order they first appear");
-  html.add_figure(report::render_svg_grid({success_chart, score_chart}, 2, {560, 340}),
-                  "Bucket numbers as in the table; the score is at most 0.5 (a trip within 2 t_opt)");
+  const double width =
+      std::clamp(240.0 + 70.0 * static_cast<double>(buckets.size() * keys.size()), 560.0, 1100.0);
+  html.add_figure(
+      report::render_svg_grid({success_chart, score_chart}, width > 600 ? 1 : 2, {width, 340}),
+      "One bar per controller and floor friction in each bucket (its value above it); the score is "
+      "at most 0.5 (a trip within 2 t_opt)");
 
   // The worst worlds, with the trace of every run made on them.
   const std::vector<WorldRanking> worst = worst_worlds(records, worst_count);

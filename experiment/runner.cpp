@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "experiment/detail/record_json.hpp"
 #include "sim/run_output.hpp"
 
 namespace fuzzynav::experiment {
@@ -180,8 +181,14 @@ Json number_or_null(double value) { return std::isfinite(value) ? Json(value) : 
 
 }  // namespace
 
-std::string run_record_line(const SuiteWorld& world, const BatchRun& run, const sim::Metrics& metrics,
-                            const BatchContext& context) {
+namespace detail {
+
+std::string record_text(const RecordJson& object) {
+  return object.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+RecordJson record_object(const SuiteWorld& world, const BatchRun& run, const sim::Metrics& metrics,
+                         const BatchContext& context) {
   const double t_opt = t_opt_of(world, context);
   const bool success = run_success(metrics);
   Json line = Json::object();
@@ -203,7 +210,14 @@ std::string run_record_line(const SuiteWorld& world, const BatchRun& run, const 
     line[field.name] = metric_json(field.value);
   }
   line["fingerprint"] = run_fingerprint(world, run, context);
-  return line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  return line;
+}
+
+}  // namespace detail
+
+std::string run_record_line(const SuiteWorld& world, const BatchRun& run, const sim::Metrics& metrics,
+                            const BatchContext& context) {
+  return detail::record_text(detail::record_object(world, run, metrics, context));
 }
 
 RunRecord make_record(const SuiteWorld& world, const BatchRun& run, const sim::Metrics& metrics,

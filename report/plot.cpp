@@ -105,17 +105,19 @@ void draw_axes(SvgDocument& svg, const Frame& f, const Ticks& xt, const Ticks& y
                        {"stroke", "#333333"}});
   svg.open("g", {{"class", "ticks"}, {"font-size", svg_number(kTickFont)}, {"fill", "#222222"}});
   const double bottom = f.top + f.height;
-  for (double v : xt.values) {
+  for (std::size_t i = 0; i < xt.values.size(); ++i) {
+    const double v = xt.values[i];
     svg.line(f.px(v), bottom, f.px(v), bottom + 4, "#333333");
     svg.element("text",
                 {{"x", svg_number(f.px(v))}, {"y", svg_number(bottom + 16)}, {"text-anchor", "middle"}},
-                format_tick(v, xt.decimals));
+                i < xt.labels.size() ? xt.labels[i] : format_tick(v, xt.decimals));
   }
-  for (double v : yt.values) {
+  for (std::size_t i = 0; i < yt.values.size(); ++i) {
+    const double v = yt.values[i];
     svg.line(f.left - 4, f.py(v), f.left, f.py(v), "#333333");
     svg.element("text",
                 {{"x", svg_number(f.left - 7)}, {"y", svg_number(f.py(v) + 4)}, {"text-anchor", "end"}},
-                format_tick(v, yt.decimals));
+                i < yt.labels.size() ? yt.labels[i] : format_tick(v, yt.decimals));
   }
   svg.close();
   const std::string x_title = x_axis.title();
@@ -142,9 +144,44 @@ void draw_axes(SvgDocument& svg, const Frame& f, const Ticks& xt, const Ticks& y
 
 double widest_label(const Ticks& ticks) {
   double widest = 0.0;
-  for (double v : ticks.values)
-    widest = std::max(widest, text_width(format_tick(v, ticks.decimals), kTickFont));
+  for (std::size_t i = 0; i < ticks.values.size(); ++i)
+    widest = std::max(
+        widest,
+        text_width(i < ticks.labels.size() ? ticks.labels[i] : format_tick(ticks.values[i], ticks.decimals),
+                   kTickFont));
   return widest;
+}
+
+// The chart with its x values replaced by their base-10 logarithms (x <= 0: NaN, not drawn) and
+// the x range fixed to the logarithm of the fixed or data range.
+LineChart log_x_chart(const LineChart& chart) {
+  LineChart log_chart = chart;
+  const auto to_log = [](double x) { return x > 0.0 && std::isfinite(x) ? std::log10(x) : std::nan(""); };
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (Series& s : log_chart.series)
+    for (auto& p : s.points) {
+      p.first = to_log(p.first);
+      if (std::isfinite(p.first) && std::isfinite(p.second)) {
+        lo = std::min(lo, p.first);
+        hi = std::max(hi, p.first);
+      }
+    }
+  for (Marker& m : log_chart.x_markers) m.value = to_log(m.value);
+  if (chart.x.range && chart.x.range->min > 0.0 && chart.x.range->max > chart.x.range->min) {
+    lo = std::log10(chart.x.range->min);
+    hi = std::log10(chart.x.range->max);
+  }
+  if (!(lo <= hi)) {
+    lo = 0.0;
+    hi = 1.0;
+  }
+  if (hi - lo < 1e-9) {  // one x value: half a decade either side
+    lo -= 0.5;
+    hi += 0.5;
+  }
+  log_chart.x.range = Range{lo, hi};
+  log_chart.x.log = false;
+  return log_chart;
 }
 
 std::string clip_rect(SvgDocument& svg, const Frame& f) {
@@ -208,6 +245,29 @@ Ticks nice_ticks(double min, double max, int target_count) {
   return ticks;
 }
 
+Ticks log_ticks(double log_min, double log_max) {
+  Ticks ticks;
+  if (!(std::isfinite(log_min) && std::isfinite(log_max) && log_min < log_max)) return ticks;
+  const double tolerance = 1e-9 * std::max(1.0, log_max - log_min);
+  const bool sparse = log_max - log_min < 3.0;
+  std::vector<double> multiples = sparse ? std::vector<double>{1.0, 2.0, 5.0} : std::vector<double>{1.0};
+  // Very long ranges: every n-th decade, so that labels do not overlap.
+  const int every = std::max(1, static_cast<int>(std::ceil((log_max - log_min) / 10.0)));
+  for (int k = static_cast<int>(std::floor(log_min)) - 1; k <= static_cast<int>(std::ceil(log_max)); ++k) {
+    if (!sparse && k % every != 0) continue;
+    for (double m : multiples) {
+      const double v = k + std::log10(m);
+      if (v < log_min - tolerance || v > log_max + tolerance) continue;
+      char label[32];
+      std::snprintf(label, sizeof label, "%g", m * std::pow(10.0, k));
+      ticks.values.push_back(v);
+      ticks.labels.push_back(label);
+    }
+  }
+  ticks.step = 1.0;
+  return ticks;
+}
+
 Range nice_range(double min, double max, int target_count) {
   const Range r = widen_degenerate(min, max);
   const double step = nice_step(r.max - r.min, target_count);
@@ -242,10 +302,13 @@ Range y_range(const LineChart& chart) {
                               chart, [](const auto& p) { return p.second; }, chart.y_markers));
 }
 
-void draw(SvgDocument& svg, const LineChart& chart, double left, double top, Size size) {
+void draw(SvgDocument& svg, const LineChart& input, double left, double top, Size size) {
+  const LineChart log_chart = input.x.log ? log_x_chart(input) : LineChart{};
+  const LineChart& chart = input.x.log ? log_chart : input;
   const Range xr = x_range(chart);
   const Range yr = y_range(chart);
-  const Ticks xt = nice_ticks(xr.min, xr.max, std::max(2, static_cast<int>(size.width / 90)));
+  const Ticks xt = input.x.log ? log_ticks(xr.min, xr.max)
+                               : nice_ticks(xr.min, xr.max, std::max(2, static_cast<int>(size.width / 90)));
   const Ticks yt = nice_ticks(yr.min, yr.max, std::max(2, static_cast<int>(size.height / 60)));
 
   double legend_width = 0.0;
@@ -403,6 +466,142 @@ std::string render_svg_grid(const std::vector<LineChart>& charts, int columns, S
     const double top = header + static_cast<double>(k / columns) * cell.height;
     draw(svg, charts[k], left, top, cell);
   }
+  return svg.str();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bar charts
+
+void draw(SvgDocument& svg, const BarChart& chart, double left, double top, Size size) {
+  const std::size_t n = chart.categories.size();
+  double lo = 0.0, hi = 0.0;
+  bool any = false;
+  for (const BarSeries& s : chart.series)
+    for (double v : s.values)
+      if (finite(v)) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+        any = true;
+      }
+  Range yr = any && hi > lo ? nice_range(lo, hi) : Range{0.0, 1.0};
+  if (chart.y.range && finite(chart.y.range->min) && finite(chart.y.range->max) &&
+      chart.y.range->min < chart.y.range->max)
+    yr = *chart.y.range;
+  const Ticks yt = nice_ticks(yr.min, yr.max, std::max(2, static_cast<int>(size.height / 60)));
+  Ticks xt;  // one tick per category, at its centre, labelled with its name
+  for (std::size_t i = 0; i < n; ++i) {
+    xt.values.push_back(static_cast<double>(i) + 0.5);
+    xt.labels.push_back(chart.categories[i]);
+  }
+
+  double legend_width = 0.0;
+  std::size_t legend_entries = 0;
+  if (chart.legend)
+    for (const BarSeries& s : chart.series)
+      if (!s.name.empty()) {
+        legend_width = std::max(legend_width, 30.0 + text_width(s.name, kTickFont));
+        ++legend_entries;
+      }
+  const double y_label_width = widest_label(yt);
+  const double margin_left = y_label_width + 12 + (chart.y.title().empty() ? 0 : 20);
+  const double margin_top = chart.title.empty() ? 12 : 30;
+  const double margin_bottom = chart.category_label.empty() ? 26 : 44;
+  const double margin_right = legend_entries > 0 ? legend_width + 16 : 14;
+  const Frame f{left + margin_left,
+                top + margin_top,
+                std::max(10.0, size.width - margin_left - margin_right),
+                std::max(10.0, size.height - margin_top - margin_bottom),
+                Range{0.0, std::max<double>(1.0, static_cast<double>(n))},
+                yr};
+
+  svg.open("g", {{"class", "bar-chart"}});
+  draw_title(svg, chart.title, left + size.width / 2, top + 19);
+  svg.open("g", {{"class", "grid"}});
+  for (double v : yt.values) svg.line(f.left, f.py(v), f.left + f.width, f.py(v), "#e3e3e3");
+  svg.close();
+  Axis x_axis;
+  x_axis.label = chart.category_label;
+  draw_axes(svg, f, xt, yt, x_axis, chart.y, y_label_width, false);
+
+  const std::size_t m = std::max<std::size_t>(1, chart.series.size());
+  const double group = 0.8;  // of a category's width
+  const double bar = group / static_cast<double>(m);
+  const double base = f.py(std::clamp(0.0, yr.min, yr.max));
+  std::vector<std::string> colors;
+  for (std::size_t k = 0; k < chart.series.size(); ++k) {
+    const BarSeries& s = chart.series[k];
+    const std::string color = s.color.empty() ? palette()[k % palette().size()] : s.color;
+    colors.push_back(color);
+    SvgAttributes group_attributes{{"fill", color}};
+    if (!s.name.empty()) group_attributes.emplace_back("data-series", s.name);
+    svg.open("g", group_attributes);
+    for (std::size_t i = 0; i < n && i < s.values.size(); ++i) {
+      const double v = s.values[i];
+      if (!finite(v)) continue;
+      const double x0 = f.px(static_cast<double>(i) + (1.0 - group) / 2 + bar * static_cast<double>(k));
+      const double x1 = f.px(static_cast<double>(i) + (1.0 - group) / 2 + bar * static_cast<double>(k + 1));
+      const double y = f.py(std::clamp(v, yr.min, yr.max));
+      svg.element("rect", {{"x", svg_number(x0 + 0.5)},
+                           {"y", svg_number(std::min(y, base))},
+                           {"width", svg_number(std::max(0.5, x1 - x0 - 1.0))},
+                           {"height", svg_number(std::fabs(base - y))}});
+      if (chart.value_decimals >= 0)
+        svg.element("text",
+                    {{"x", svg_number((x0 + x1) / 2)},
+                     {"y", svg_number(std::min(y, base) - 3)},
+                     {"font-size", svg_number(kTickFont - 1)},
+                     {"fill", "#222222"},
+                     {"text-anchor", "middle"}},
+                    format_tick(v, chart.value_decimals));
+    }
+    svg.close();
+  }
+  if (legend_entries > 0) {
+    const double lx = f.left + f.width + 12;
+    double ly = f.top + 4;
+    svg.open("g", {{"class", "legend"}, {"font-size", svg_number(kTickFont)}});
+    for (std::size_t k = 0; k < chart.series.size(); ++k) {
+      if (chart.series[k].name.empty()) continue;
+      svg.element("rect", {{"x", svg_number(lx)},
+                           {"y", svg_number(ly)},
+                           {"width", "18"},
+                           {"height", "11"},
+                           {"fill", colors[k]}});
+      svg.element("text", {{"x", svg_number(lx + 24)}, {"y", svg_number(ly + 10)}}, chart.series[k].name);
+      ly += 17;
+    }
+    svg.close();
+  }
+  svg.close();  // bar-chart
+}
+
+std::string render_svg(const BarChart& chart, Size size) {
+  SvgDocument svg(size.width, size.height);
+  svg.set_title(chart.title);
+  svg.rect(0, 0, size.width, size.height, "white");
+  draw(svg, chart, 0, 0, size);
+  return svg.str();
+}
+
+std::string render_svg_grid(const std::vector<BarChart>& charts, int columns, Size cell,
+                            std::string_view title) {
+  columns = std::max(1, std::min<int>(columns, std::max<int>(1, static_cast<int>(charts.size()))));
+  const int rows = static_cast<int>((charts.size() + static_cast<std::size_t>(columns) - 1) / columns);
+  const double header = title.empty() ? 0.0 : 32.0;
+  SvgDocument svg(columns * cell.width, std::max(1, rows) * cell.height + header);
+  svg.set_title(title);
+  svg.rect(0, 0, svg.width(), svg.height(), "white");
+  if (!title.empty())
+    svg.element("text",
+                {{"x", svg_number(svg.width() / 2)},
+                 {"y", "22"},
+                 {"font-size", svg_number(kTitleFont + 2)},
+                 {"font-weight", "bold"},
+                 {"text-anchor", "middle"}},
+                title);
+  for (std::size_t k = 0; k < charts.size(); ++k)
+    draw(svg, charts[k], static_cast<double>(k % columns) * cell.width,
+         header + static_cast<double>(k / columns) * cell.height, cell);
   return svg.str();
 }
 

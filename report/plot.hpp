@@ -29,6 +29,8 @@ struct Ticks {
   std::vector<double> values;  // inside [min, max], ascending
   double step = 1.0;
   int decimals = 0;  // digits after the point that label every tick exactly
+  // When set (one per value), the ticks' labels: a log axis's values, a bar chart's categories.
+  std::vector<std::string> labels;
 };
 
 // Ticks inside the fixed range [min, max] (min < max, both finite).
@@ -38,6 +40,10 @@ Ticks nice_ticks(double min, double max, int target_count = 6);
 Range nice_range(double min, double max, int target_count = 6);
 // A tick label with `decimals` digits after the point; never "-0".
 std::string format_tick(double value, int decimals);
+// Ticks of a base-10 log axis over [log_min, log_max] (exponents): at every power of ten, and at
+// 2 and 5 times them when the range spans fewer than three decades; labelled with the values
+// ("0.01", "0.02", "1e+06").
+Ticks log_ticks(double log_min, double log_max);
 
 // ---------------------------------------------------------------------------------------------
 // Line charts
@@ -56,7 +62,10 @@ struct Axis {
   std::string label;           // e.g. "time"
   std::string unit;            // e.g. "s": the axis reads "time [s]"
   std::optional<Range> range;  // fixed range; absent = the data's range, widened to nice ticks
-  std::string title() const;   // "label [unit]", or just the label without a unit
+  // A base-10 logarithmic axis (the x axis of line charts): points with x <= 0 are not drawn,
+  // the range (fixed, or the data's) is in data units.
+  bool log = false;
+  std::string title() const;  // "label [unit]", or just the label without a unit
 };
 
 // A vertical (on the x axis) or horizontal (on the y axis) reference line, e.g. an event time.
@@ -94,6 +103,30 @@ void draw(SvgDocument& svg, const LineChart& chart, double left, double top, Siz
 
 // The default series colours, in order (colour-blind-distinguishable first four).
 const std::vector<std::string>& palette();
+
+// ---------------------------------------------------------------------------------------------
+// Bar charts: categories on the x axis (e.g. difficulty buckets), a bar per series in each
+
+struct BarSeries {
+  std::string name;            // legend entry
+  std::string color;           // empty = next palette colour
+  std::vector<double> values;  // one per category; NaN = no bar (no data)
+};
+
+struct BarChart {
+  std::string title;
+  std::string category_label;           // the x axis's title, e.g. "difficulty"
+  std::vector<std::string> categories;  // in drawing order
+  std::vector<BarSeries> series;
+  Axis y;                   // fixed range, or from 0 (or the smallest negative value) to the largest
+  int value_decimals = -1;  // >= 0: each bar's value written above it with these decimals
+  bool legend = true;
+};
+
+std::string render_svg(const BarChart& chart, Size size = {});
+std::string render_svg_grid(const std::vector<BarChart>& charts, int columns, Size cell = {},
+                            std::string_view title = {});
+void draw(SvgDocument& svg, const BarChart& chart, double left, double top, Size size);
 
 // ---------------------------------------------------------------------------------------------
 // Colour maps with contours

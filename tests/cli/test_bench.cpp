@@ -384,3 +384,37 @@ TEST_CASE("bench: bench-merge refuses records that are not runs of the bench", "
     CHECK_FALSE(fs::exists(merged / "runs.jsonl"));
   }
 }
+
+// Issue 18: --vehicle replaces the suite's vehicle in every run, is kept in bench.json, and
+// bench-merge loads the same inputs again from it.
+TEST_CASE("bench: --vehicle replaces the suite's vehicle and survives bench-merge", "[cli][bench]") {
+  const fs::path own = scratch("vehicle_own"), heavy = scratch("vehicle_heavy"),
+                 merged = scratch("vehicle_merged");
+  const fs::path files = scratch("vehicle_files");
+  fs::create_directories(files);
+  auto vehicle = nlohmann::ordered_json::parse(slurp("scenarios/vehicles/robulab10.json"));
+  vehicle["inertia"]["mass"]["value"] = 26.0;
+  { std::ofstream(files / "heavy.json") << vehicle.dump(2); }
+  REQUIRE(bench(own, {"--quiet", "--controllers", "dynamic", "--mu", "0.75"}).exit_code == 0);
+  const auto r = bench(heavy, {"--quiet", "--controllers", "dynamic", "--mu", "0.75", "--vehicle",
+                               (files / "heavy.json").string()});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto manifest = nlohmann::json::parse(slurp(heavy / "bench.json"));
+  CHECK(manifest.at("vehicle_given") == true);
+  CHECK(manifest.at("vehicle").get<std::string>().find("heavy.json") != std::string::npos);
+  const std::vector<std::string> a = comparable_runs(own), b = comparable_runs(heavy);
+  REQUIRE(a.size() == b.size());
+  int differing = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const auto x = nlohmann::json::parse(a[i]), y = nlohmann::json::parse(b[i]);
+    CHECK(x.at("fingerprint") != y.at("fingerprint"));  // another vehicle: other inputs
+    differing += x.at("energy_j") != y.at("energy_j");
+  }
+  CHECK(differing > 0);  // a heavier robot needs more motor work
+  const auto m = run_fuzzynav({"bench-merge", heavy.string(), "--out", merged.string()});
+  INFO(m.err);
+  REQUIRE(m.exit_code == 0);
+  CHECK(m.err.find("is not available as it was") == std::string::npos);
+  CHECK(comparable_runs(merged) == b);
+}

@@ -1,3 +1,3 @@
 fuzzynav_add_test(experiment
-  SOURCES test_runner.cpp test_bench.cpp
+  SOURCES test_runner.cpp test_bench.cpp test_sweep.cpp
   LIBS fuzzynav::experiment nlohmann_json::nlohmann_json)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "report/plot.hpp"
@@ -436,4 +437,78 @@ TEST_CASE("a surface's subtitle is drawn under the title, below which the plot a
     return top;
   };
   CHECK(top_of_cells(with) > top_of_cells(plain) + 10);
+}
+
+TEST_CASE("log ticks: decades, with 2 and 5 between them on short ranges", "[plot][ticks][log]") {
+  // 0.01 .. 1: two decades, so 1-2-5 steps.
+  const Ticks short_range = log_ticks(-2.0, 0.0);
+  CHECK(short_range.labels == std::vector<std::string>{"0.01", "0.02", "0.05", "0.1", "0.2", "0.5", "1"});
+  REQUIRE(short_range.values.size() == short_range.labels.size());
+  CHECK(short_range.values[2] == Approx(std::log10(0.05)));
+  // 1 .. 1e6: decades only.
+  CHECK(log_ticks(0.0, 6.0).labels ==
+        std::vector<std::string>{"1", "10", "100", "1000", "10000", "100000", "1e+06"});
+  // Inside one decade: the 1-2-5 values it holds.
+  CHECK(log_ticks(std::log10(1.5), std::log10(9.0)).labels == std::vector<std::string>{"2", "5"});
+  CHECK(log_ticks(1.0, 1.0).values.empty());
+}
+
+TEST_CASE("a log x axis places values by their logarithm and drops x <= 0", "[plot][chart][log]") {
+  LineChart chart;
+  chart.x = {"factor", "", std::nullopt};
+  chart.x.log = true;
+  chart.y = {"trip", "s", std::nullopt};
+  Series s;
+  s.name = "kinematic";
+  s.points = {{0.01, 50.0}, {0.1, 47.0}, {1.0, 45.0}, {0.0, 10.0}, {-1.0, 10.0}};
+  chart.series.push_back(s);
+  const std::string out = render_svg(chart, {600, 400});
+  const auto xml = check_xml(out);
+  INFO(xml.error);
+  REQUIRE(xml.ok);
+  const auto labels = texts(xml);
+  for (const char* tick : {"0.01", "0.1", "1"}) CHECK(contains(labels, tick));
+  // One polyline through the three positive points, evenly spaced (a decade apart each).
+  REQUIRE(xml.count("polyline") == 1);
+  const auto line = std::find_if(xml.elements.begin(), xml.elements.end(),
+                                 [](const auto& e) { return e.name == "polyline"; });
+  std::vector<double> xs;
+  std::istringstream points(line->attributes.at("points"));
+  for (std::string pair; points >> pair;) xs.push_back(std::stod(pair.substr(0, pair.find(','))));
+  REQUIRE(xs.size() == 3);
+  CHECK(xs[1] - xs[0] == Approx(xs[2] - xs[1]).epsilon(1e-3));
+}
+
+TEST_CASE("a bar chart draws a bar per category and series, none for NaN", "[plot][chart][bars]") {
+  BarChart chart;
+  chart.title = "Success rate by difficulty";
+  chart.category_label = "difficulty";
+  chart.categories = {"easy", "medium", "hard"};
+  chart.y = {"success rate", "", Range{0.0, 1.0}};
+  chart.value_decimals = 2;
+  chart.series.push_back({"kinematic mu 0.75", "#d62728", {0.9, 0.5, 0.0}});
+  chart.series.push_back({"dynamic mu 0.75", "#1f77b4", {0.8, kNaN, 0.25}});
+  const std::string out = render_svg(chart, {640, 360});
+  const auto xml = check_xml(out);
+  INFO(xml.error);
+  REQUIRE(xml.ok);
+  // Rects: the background, 5 bars (one NaN), 2 legend swatches; the plot frame.
+  int bars = 0;
+  std::vector<double> heights;
+  for (const auto& e : xml.elements)
+    if (e.name == "rect" && e.attributes.count("width") && !e.attributes.count("stroke") &&
+        !e.attributes.count("fill") && e.attributes.count("height")) {
+      ++bars;
+      heights.push_back(std::stod(e.attributes.at("height")));
+    }
+  CHECK(bars == 5);
+  // Heights in proportion to the values: 0.9 and 0.5 of the same axis.
+  REQUIRE(heights.size() == 5);
+  CHECK(heights[1] / heights[0] == Approx(0.5 / 0.9).epsilon(1e-3));
+  CHECK(heights[2] == Approx(0.0).margin(1e-9));
+  const auto labels = texts(xml);
+  for (const char* text : {"easy", "medium", "hard", "difficulty", "kinematic mu 0.75", "0.90", "0.25"})
+    CHECK(contains(labels, text));
+  // Categories, not numbers: no tick "1" / "2" / "3" on the x axis.
+  CHECK_FALSE(contains(labels, "3"));
 }
