@@ -94,12 +94,11 @@ const CommandRegistration registration{Command{
       auto o = std::make_shared<BenchOptions>();
       sub.add_option("suite", o->suite, "Suite file (scenarios/suites/*.json, docs/benchmarks.md)")
           ->required();
-      sub.add_option("--controllers", o->controllers, "Controllers, comma-separated (default: the suite's)")
-          ->delimiter(',');
-      sub.add_option(
-             "--mu", o->mu,
-             "Floor friction values in " + mu_range_text() + ", comma-separated (default: the suite's)")
-          ->delimiter(',');
+      add_list_option(sub, "--controllers", o->controllers,
+                      "Controllers, comma-separated (default: the suite's)");
+      add_number_list_option(
+          sub, "--mu", o->mu,
+          "Floor friction values in " + mu_range_text() + ", comma-separated (default: the suite's)");
       sub.add_option("--rulebase", o->inputs.rulebase, "Rulebase file (default: the suite's)");
       sub.add_option("--vehicle", o->inputs.vehicle, "Vehicle file (default: the suite's, else Table A1)");
       sub.add_option("--engine", o->inputs.engine, "Fuzzy engine: native (default) or fuzzylite");

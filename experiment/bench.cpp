@@ -183,7 +183,9 @@ std::optional<BenchOutcome> run_bench(const BenchRequest& q, std::ostream& err) 
     if (!done.count(run.key)) to_run.push_back(run);
 
   lock->keep();
-  sim::write_file_atomic(out / "bench.json", manifest_json(manifest));
+  // At once, not with the command's output set: a bench killed midway is resumed from this
+  // manifest and the appended runs.jsonl.
+  sim::write_file_atomic(out / "bench.json", manifest_json(manifest), sim::Publish::Now);
   char line[512];
   std::snprintf(line, sizeof line, "bench: %s: %zu worlds (made in %.2f s), %zu runs%s%s, %u threads\n",
                 inputs->suite.name.c_str(), plan->worlds.size(), plan->expand_seconds, plan->runs.size(),

@@ -70,12 +70,10 @@ std::unique_ptr<BenchInputs> load_bench_inputs(const std::string& suite_path, co
   sim::EngineKind engine = sim::EngineKind::Native;
   for (const auto& [name, kind] : sim::engine_names())
     if (name == loaded->engine) engine = kind;
-  std::ifstream rulebase_file(inputs->rulebase.path, std::ios::binary);  // any format, byte for byte
-  std::ostringstream rulebase_text;
-  rulebase_text << rulebase_file.rdbuf();
+  // The rulebase's bytes as the loader read them (any format, byte for byte).
   inputs->context =
       make_context(inputs->vehicle, *inputs->navigator, loaded->binding, engine, inputs->suite.nominal_speed,
-                   fingerprint_inputs(rulebase_text.str(), inputs->vehicle, engine));
+                   fingerprint_inputs(inputs->rulebase.text, inputs->vehicle, engine));
   for (const auto& [name, kind] : sim::integrator_names())
     if (name == given.integrator) inputs->integrator = kind;
   return inputs;

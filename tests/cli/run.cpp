@@ -2,10 +2,12 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -41,8 +43,10 @@ std::filesystem::path fresh_directory(const std::string& prefix, const std::stri
   return dir;
 }
 
-RunResult run_fuzzynav(const std::vector<std::string>& args, const std::string& input,
-                       const std::string& cwd) {
+namespace {
+
+RunResult run_program(const std::vector<std::string>& args, const std::string& input, const std::string& cwd,
+                      const std::string& stdout_file, long long file_size_limit = -1) {
   int in_pipe[2], out_pipe[2], err_pipe[2];
   if (pipe(in_pipe) || pipe(out_pipe) || pipe(err_pipe)) throw std::runtime_error("pipe failed");
   const std::string program = fuzzynav_path();
@@ -57,9 +61,23 @@ RunResult run_fuzzynav(const std::vector<std::string>& args, const std::string& 
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {
     dup2(in_pipe[0], 0);
-    dup2(out_pipe[1], 1);
+    if (stdout_file.empty()) {
+      dup2(out_pipe[1], 1);
+    } else {
+      const int fd = open(stdout_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd < 0) _exit(126);
+      dup2(fd, 1);
+      close(fd);
+    }
     dup2(err_pipe[1], 2);
     for (int fd : {in_pipe[0], in_pipe[1], out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) close(fd);
+    if (file_size_limit >= 0) {
+      // A disk that fills up: writes past the limit fail with EFBIG (SIGXFSZ ignored, as exec
+      // keeps it) instead of killing the process.
+      signal(SIGXFSZ, SIG_IGN);
+      const rlimit limit{static_cast<rlim_t>(file_size_limit), static_cast<rlim_t>(file_size_limit)};
+      setrlimit(RLIMIT_FSIZE, &limit);
+    }
     if (chdir(directory.c_str()) != 0) _exit(127);
     execv(program.c_str(), argv.data());
     _exit(127);
@@ -115,6 +133,21 @@ RunResult run_fuzzynav(const std::vector<std::string>& args, const std::string& 
   if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
   return result;
+}
+
+}  // namespace
+
+RunResult run_fuzzynav(const std::vector<std::string>& args, const std::string& input,
+                       const std::string& cwd) {
+  return run_program(args, input, cwd, {});
+}
+
+RunResult run_fuzzynav_stdout_to(const std::vector<std::string>& args, const std::string& stdout_file) {
+  return run_program(args, {}, {}, stdout_file);
+}
+
+RunResult run_fuzzynav_file_size_limit(const std::vector<std::string>& args, long long bytes) {
+  return run_program(args, {}, {}, {}, bytes);
 }
 
 }  // namespace fuzzynav::test
