@@ -196,14 +196,15 @@ std::optional<BenchOutcome> run_bench(const BenchRequest& q, std::ostream& err) 
   BenchOutcome outcome;
   outcome.resumed_runs = records.size();
   {
-    RunsAppender appender(runs_file, existing.truncated_tail || existing.duplicates > 0
+    if (existing.duplicates > 0) {
+      // The kept records without their repeats, in place at once (a kill from now on leaves a
+      // file without them), before the appender opens it.
+      sort_records(records);
+      sim::write_file_atomic(runs_file, records_text(records), sim::Publish::Now);
+    }
+    RunsAppender appender(runs_file, existing.truncated_tail && existing.duplicates == 0
                                          ? std::optional(existing.complete_bytes)
                                          : std::nullopt);
-    if (existing.duplicates > 0) {
-      // Rewrite the kept records without their repeats before appending to them.
-      sort_records(records);
-      sim::write_file_atomic(runs_file, records_text(records));
-    }
     Progress progress("bench", to_run.size(), q.quiet);
     run_batch(plan->worlds, to_run, inputs->context, jobs, [&](std::size_t i, const sim::RunResult& result) {
       const BatchRun& run = to_run[i];

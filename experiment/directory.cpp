@@ -15,6 +15,7 @@
 
 #include "common/detail/json.hpp"
 #include "common/limits.hpp"
+#include "common/output.hpp"
 #include "common/text_file.hpp"
 
 namespace fuzzynav::experiment {
@@ -73,11 +74,14 @@ std::optional<DirectoryLock> DirectoryLock::acquire(const fs::path& directory, s
       error = directory.string() + ": error: not a directory";
       return std::nullopt;
     }
-    created = fs::create_directories(directory, ec);
-    if (ec) {
-      error = directory.string() + ": error: cannot create the directory: " + ec.message();
+    // Through the output set: if the command fails, the directories it made are removed again.
+    try {
+      common::ensure_directory(directory);
+    } catch (const common::OutputError& e) {
+      error = directory.string() + ": error: " + e.what();
       return std::nullopt;
     }
+    created = true;
   }
   const fs::path file = directory / kLockFileName;
   // A releasing holder removes the file: a lock taken on a file that is no longer (or no longer

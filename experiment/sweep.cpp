@@ -607,7 +607,9 @@ std::optional<SweepOutcome> run_sweep(const SweepRequest& q, std::ostream& err) 
     if (!done.count(run.key)) to_run.push_back(run);
 
   lock->keep();
-  sim::write_file_atomic(out / "sweep.json", manifest);
+  // At once, not with the command's output set: a sweep killed midway is resumed from this
+  // manifest and the appended runs.jsonl.
+  sim::write_file_atomic(out / "sweep.json", manifest, sim::Publish::Now);
   err << "sweep: " << q.scenario << ": " << plan->points.size() << " points, " << plan->runs.size() << " runs"
       << (records.empty() ? std::string() : ", " + std::to_string(records.size()) + " already done") << ", "
       << jobs << " threads\n"
@@ -615,13 +617,15 @@ std::optional<SweepOutcome> run_sweep(const SweepRequest& q, std::ostream& err) 
   SweepOutcome outcome;
   outcome.resumed_runs = records.size();
   {
-    RunsAppender appender(runs_file, existing.truncated_tail || existing.duplicates > 0
+    if (existing.duplicates > 0) {
+      // The kept records without their repeats, in place at once (a kill from now on leaves a
+      // file without them), before the appender opens it.
+      sort_records(records);
+      sim::write_file_atomic(runs_file, records_text(records), sim::Publish::Now);
+    }
+    RunsAppender appender(runs_file, existing.truncated_tail && existing.duplicates == 0
                                          ? std::optional(existing.complete_bytes)
                                          : std::nullopt);
-    if (existing.duplicates > 0) {
-      sort_records(records);
-      sim::write_file_atomic(runs_file, records_text(records));
-    }
     Progress progress("sweep", to_run.size(), q.quiet);
     run_batch(plan->worlds, to_run, plan->points.front().context, jobs,
               [&](std::size_t i, const sim::RunResult& result) {
