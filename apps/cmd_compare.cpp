@@ -281,6 +281,8 @@ const CommandRegistration registration{Command{
                      "Rulebase file (default: the navigator's given by --navigator, else the scenario's)");
       sub.add_option("--navigator", o->overrides.navigator,
                      "Navigator file (docs/navigation.md; default: the scenario's, else the paper's)");
+      sub.add_option("--vehicle", o->overrides.vehicle,
+                     "Vehicle file (default: the scenario's, else Table A1)");
       sub.add_option("--engine", o->overrides.engine,
                      "Fuzzy engine: native or fuzzylite (default: the scenario's)");
       sub.add_option("--integrator", o->overrides.integrator,

@@ -84,6 +84,7 @@ std::optional<sim::Scenario> load_resolved_scenario(const std::string& path, con
   scenario.rulebase = choose_rulebase(o.rulebase.empty() ? std::string() : absolute_path(o.rulebase),
                                       flag_navigator ? &*flag_navigator : nullptr, scenario.rulebase,
                                       file_navigator ? &*file_navigator : nullptr);
+  if (!o.vehicle.empty()) scenario.vehicle = absolute_path(o.vehicle);
   if (o.mu) sim::apply_mu_override(scenario, *o.mu);
   return scenario;
 }
@@ -191,6 +192,8 @@ const CommandRegistration registration{Command{
                      "Rulebase file (default: the navigator's given by --navigator, else the scenario's)");
       sub.add_option("--navigator", o->overrides.navigator,
                      "Navigator file (docs/navigation.md; default: the scenario's, else the paper's)");
+      sub.add_option("--vehicle", o->overrides.vehicle,
+                     "Vehicle file (default: the scenario's, else Table A1)");
       sub.add_option("--mu", o->overrides.mu,
                      "Floor friction in " + mu_range_text() +
                          ": the floor gets M and every zone's mu is scaled by M / the floor's mu");
