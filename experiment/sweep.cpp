@@ -363,14 +363,17 @@ std::optional<SweepPlan> plan_sweep(const SweepRequest& q, std::ostream& err) {
     point.vehicle = vehicle_it->second;
 
     // The navigator: the point's rulebase and engine, compiled once.
-    const std::string navigator_key = scenario.rulebase + "|" + std::string(sim::name_of(scenario.engine));
+    const std::string navigator_key =
+        scenario.rulebase + "|" + scenario.navigator + "|" + std::string(sim::name_of(scenario.engine));
     auto navigator_it = navigators.find(navigator_key);
     if (navigator_it == navigators.end()) {
       auto navigator = std::make_shared<SweepNavigator>();
       navigator->rulebase_path = scenario.rulebase;
       navigator->engine = scenario.engine;
-      std::optional<LoadedNavigator> loaded = load_navigator(
-          {q.scenario, "scenario", "", scenario.rulebase, std::string(sim::name_of(scenario.engine))}, err);
+      std::optional<LoadedNavigator> loaded =
+          load_navigator({q.scenario, "scenario", "", scenario.rulebase, scenario.navigator,
+                          std::string(sim::name_of(scenario.engine))},
+                         err);
       if (!loaded) return std::nullopt;
       navigator->loaded = std::move(*loaded);
       navigator->rulebase_bytes = file_bytes(navigator->loaded.rulebase.path);
@@ -379,9 +382,10 @@ std::optional<SweepPlan> plan_sweep(const SweepRequest& q, std::ostream& err) {
     }
     const SweepNavigator& navigator = *navigator_it->second;
     point.rulebase_path = navigator.rulebase_path;
-    point.context = make_context(
-        *point.vehicle, *navigator.loaded.navigator, navigator.loaded.binding, navigator.engine,
-        sim::kNominalSpeed, fingerprint_inputs(navigator.rulebase_bytes, *point.vehicle, navigator.engine));
+    point.context = make_context(*point.vehicle, *navigator.loaded.navigator, *navigator.loaded.navigation,
+                                 navigator.engine, sim::kNominalSpeed,
+                                 fingerprint_inputs(navigator.rulebase_bytes, *point.vehicle,
+                                                    navigator.engine, *navigator.loaded.navigation));
 
     // The world: the scenario with its optimal path (stored, or computed as a suite does).
     sim::SuiteWorld world;
