@@ -3,15 +3,20 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <vector>
 #include <exception>
 #include <iostream>
 #include <map>
+#include <new>
+#include <stdexcept>
 #include <string>
 
 #include "apps/command.hpp"
 #include "apps/version.hpp"
+#include "common/output.hpp"
 #include "dsl/diagnostic.hpp"
 
 namespace {
@@ -76,9 +81,26 @@ std::string usage_message(const CLI::ParseError& error, const CLI::App& command,
   return what;
 }
 
+// Every result goes to stdout; a write that failed there (a full disk, /dev/full, a closed pipe
+// that does not raise SIGPIPE) must not end with exit status 0. stdout is flushed and checked
+// once, here, whatever the command: exit 1 with an error naming the command.
+int checked_exit(int status, const std::string& command) {
+  std::cout.flush();
+  bool failed = !std::cout.good();
+  errno = 0;
+  if (std::fflush(stdout) != 0) failed = true;
+  const int saved = errno;
+  if (std::ferror(stdout)) failed = true;
+  if (!failed) return status;
+  std::cerr << command << ": error: cannot write to standard output"
+            << (saved != 0 ? std::string(": ") + std::strerror(saved) : std::string()) << "\n";
+  return status == fuzzynav::app::kUsage ? status : fuzzynav::app::kFailure;
+}
+
 }  // namespace
 
-int main(int argc, char** argv) {
+// The program; `command` is set to the name of the command the arguments name.
+static int run_main(int argc, char** argv, std::string& command) {
   using namespace fuzzynav::app;
   CLI::App app{"fuzzynav: data-driven fuzzy-logic robot navigation (Rodic & Mester, 2013)", "fuzzynav"};
   app.set_version_flag("--version", std::string("fuzzynav ") + kVersion);
@@ -89,10 +111,11 @@ int main(int argc, char** argv) {
       "Run `fuzzynav COMMAND --help` for the options of a command.");
 
   std::map<const CLI::App*, Runner> runners;
-  for (const Command& command : registered_commands()) {
-    CLI::App* sub = app.add_subcommand(command.name, command.summary);
-    runners[sub] = command.setup(*sub);
+  for (const Command& registered : registered_commands()) {
+    CLI::App* sub = app.add_subcommand(registered.name, registered.summary);
+    runners[sub] = registered.setup(*sub);
   }
+  command = command_path(app, argc, argv);
 
   // Name an unknown subcommand or top-level option ourselves: CLI11 would only say "a subcommand
   // is required".
@@ -128,7 +151,6 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // Name the (sub)command whose arguments are wrong, and where its options are listed.
-    const std::string command = command_path(app, argc, argv);
     std::cerr << command << ": error: " << usage_message(e, *command_app(app, argc, argv), argc, argv) << "\n"
               << "see " << command << " --help\n";
     return kUsage;
@@ -138,14 +160,41 @@ int main(int argc, char** argv) {
     try {
       return runners.at(sub)();
     } catch (const UsageError& e) {
-      const std::string command = command_path(app, argc, argv);
       std::cerr << command << ": error: " << e.message << "\n"
                 << "see " << command << " --help\n";
       return kUsage;
+    } catch (const std::bad_alloc&) {
+      // The standard library's own texts ("std::bad_alloc", "cannot create std::vector larger
+      // than max_size()") say nothing to a user.
+      std::cerr << command << ": error: out of memory: the inputs need more memory than this machine has\n";
+      return kFailure;
+    } catch (const std::length_error&) {
+      std::cerr << command << ": error: out of memory: the inputs ask for a larger table than can exist\n";
+      return kFailure;
     } catch (const std::exception& e) {
-      std::cerr << "fuzzynav " << sub->get_name() << ": error: " << e.what() << "\n";
+      std::cerr << command << ": error: " << e.what() << "\n";
       return kFailure;
     }
   }
   return kUsage;
+}
+
+int main(int argc, char** argv) {
+  std::string command = "fuzzynav";
+  // Every file the command writes waits in the output set until the end (common/output.hpp):
+  // committed when the command succeeded, removed when it failed (or stdout did), so a failed
+  // command leaves none of its outputs.
+  fuzzynav::common::OutputSetScope outputs;
+  const int status = checked_exit(run_main(argc, argv, command), command);
+  if (status != fuzzynav::app::kSuccess && !fuzzynav::app::outputs_kept_on_failure()) {
+    outputs.abandon();
+    return status;
+  }
+  try {
+    outputs.commit();
+  } catch (const std::exception& e) {
+    std::cerr << command << ": error: " << e.what() << "\n";
+    return fuzzynav::app::kFailure;
+  }
+  return status;
 }
