@@ -23,9 +23,13 @@ namespace fuzzynav::app {
 
 namespace {
 
+// Fixed notation, in a bounded width: %e beyond a billion (a diverging run's figures).
 std::string format_number(double value, const char* format) {
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
+  if (std::isfinite(value) && std::fabs(value) >= 1e9)
+    std::snprintf(buffer, sizeof buffer, "%.3e", value);
+  else
+    std::snprintf(buffer, sizeof buffer, format, value);
   return buffer;
 }
 
@@ -80,6 +84,7 @@ std::optional<sim::Scenario> load_resolved_scenario(const std::string& path, con
   scenario.rulebase = choose_rulebase(o.rulebase.empty() ? std::string() : absolute_path(o.rulebase),
                                       flag_navigator ? &*flag_navigator : nullptr, scenario.rulebase,
                                       file_navigator ? &*file_navigator : nullptr);
+  if (!o.vehicle.empty()) scenario.vehicle = absolute_path(o.vehicle);
   if (o.mu) sim::apply_mu_override(scenario, *o.mu);
   return scenario;
 }
@@ -98,6 +103,12 @@ std::optional<PreparedRun> prepare_run(const std::string& scenario_path, const R
   p.loaded = std::move(*loaded);
   p.loaded.vehicle.time_step = p.scenario.timing.physics_step;
   p.world = std::make_unique<sim::World>(p.scenario);
+  // A start inside a solid or a target inside an obstacle: refused here, where the vehicle's
+  // footprint is known, at the scenario's `start` / `target`.
+  const auto placement = sim::placement_errors(p.scenario, *p.world, sim::footprint_of(p.loaded.vehicle));
+  for (const sim::PlacementError& e : placement)
+    err << dsl::format(sim::scenario_error_at(scenario_path, e.pointer, e.message));
+  if (!placement.empty()) return std::nullopt;
   p.regions = sim::regions_from_metadata(p.scenario);
   return p;
 }
@@ -181,6 +192,8 @@ const CommandRegistration registration{Command{
                      "Rulebase file (default: the navigator's given by --navigator, else the scenario's)");
       sub.add_option("--navigator", o->overrides.navigator,
                      "Navigator file (docs/navigation.md; default: the scenario's, else the paper's)");
+      sub.add_option("--vehicle", o->overrides.vehicle,
+                     "Vehicle file (default: the scenario's, else Table A1)");
       sub.add_option("--mu", o->overrides.mu,
                      "Floor friction in " + mu_range_text() +
                          ": the floor gets M and every zone's mu is scaled by M / the floor's mu");

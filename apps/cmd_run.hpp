@@ -22,6 +22,7 @@ struct RunOverrides {
   std::string controller;  // empty: the scenario's
   std::string rulebase;    // empty: the scenario's (or the navigator's)
   std::string navigator;   // empty: the scenario's (none: the paper's navigator)
+  std::string vehicle;     // empty: the scenario's
   std::string engine;      // empty: the scenario's
   std::string integrator;  // empty: the scenario's
   std::optional<double> mu;
