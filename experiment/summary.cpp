@@ -18,6 +18,7 @@ void Tally::add(const RunRecord& r) {
   timeouts += r.end_reason == "time_limit" ? 1 : 0;
   stuck += r.end_reason == "stuck" ? 1 : 0;
   diverged += r.end_reason == "diverged" ? 1 : 0;
+  unreachable += r.end_reason == "unreachable" ? 1 : 0;
   score_sum += r.score;
   if (r.reached_goal && r.trip_time_s) trip_times.push_back(*r.trip_time_s);
 }
@@ -73,6 +74,7 @@ void add_tally(Json& j, const Tally& t) {
   j["timeout_rate"] = round6(t.rate(t.timeouts));
   j["stuck_rate"] = round6(t.rate(t.stuck));
   j["diverged_rate"] = round6(t.rate(t.diverged));
+  j["unreachable_rate"] = round6(t.rate(t.unreachable));
   j["mean_score"] = round6(t.mean_score());
 }
 
@@ -219,10 +221,11 @@ std::string summary_markdown(std::span<const RunRecord> records, const SummaryIn
   md << records.size()
      << " runs. Score (BARN): success * t_opt / clip(t, 2 t_opt, 8 t_opt), t_opt = optimal path "
      << "length / " << mu_text(info.nominal_speed) << " m/s; success = goal reached without a collision.\n\n";
-  md << "| controller | mu | runs | success | collision | timeout | stuck | diverged | mean score | trip "
+  md << "| controller | mu | runs | success | collision | timeout | stuck | diverged | unreachable | mean "
+        "score | trip "
         "time mean "
         "[s] | median | p90 | max |\n";
-  md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const ConfigurationTally& c : configs) {
     const Json trips = trip_statistics(c.all.trip_times);
     auto stat = [&](const char* key) {
@@ -231,8 +234,9 @@ std::string summary_markdown(std::span<const RunRecord> records, const SummaryIn
     md << "| " << c.controller << " | " << mu_text(c.mu) << " | " << c.all.runs << " | "
        << percent(c.all.rate(c.all.successes)) << " | " << percent(c.all.rate(c.all.collided)) << " | "
        << percent(c.all.rate(c.all.timeouts)) << " | " << percent(c.all.rate(c.all.stuck)) << " | "
-       << percent(c.all.rate(c.all.diverged)) << " | " << fixed(c.all.mean_score(), 3) << " | "
-       << stat("mean") << " | " << stat("median") << " | " << stat("p90") << " | " << stat("max") << " |\n";
+       << percent(c.all.rate(c.all.diverged)) << " | " << percent(c.all.rate(c.all.unreachable)) << " | "
+       << fixed(c.all.mean_score(), 3) << " | " << stat("mean") << " | " << stat("median") << " | "
+       << stat("p90") << " | " << stat("max") << " |\n";
   }
   for (const bool difficulty : {true, false}) {
     md << "\n## Success rate and mean score by " << (difficulty ? "difficulty" : "generator") << "\n\n";

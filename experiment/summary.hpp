@@ -16,7 +16,8 @@ namespace fuzzynav::experiment {
 
 // Counts over a set of runs.
 struct Tally {
-  int runs = 0, successes = 0, goals = 0, collided = 0, timeouts = 0, stuck = 0, diverged = 0;
+  int runs = 0, successes = 0, goals = 0, collided = 0, timeouts = 0, stuck = 0, diverged = 0,
+      unreachable = 0;
   double score_sum = 0.0;
   std::vector<double> trip_times;  // runs that reached the goal, in the order added
 
@@ -54,7 +55,7 @@ struct WorldRanking {
 };
 std::vector<WorldRanking> worst_worlds(std::span<const RunRecord> sorted_records, std::size_t count);
 
-// summary.json: per controller x mu: success, collision, timeout, stuck and diverged rates,
+// summary.json: per controller x mu: success, collision, timeout, stuck, diverged and unreachable rates,
 // mean score, trip-time statistics (runs that reached the goal), and the same per difficulty
 // and per generator; then the worst worlds. Deterministic for a set of records (wall-clock
 // fields are not in it).

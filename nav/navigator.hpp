@@ -143,7 +143,10 @@ struct PlannerSpec {
 };
 
 // The recovery state machine (docs/navigation.md): when the robot made less than
-// `min_progress` in `window`, back off, replan from there, turn towards the path, go on.
+// `min_progress` in `window`, or when a range reading straight ahead (within the footprint's
+// width) is closer to its front edge than `stop_distance + speed x brake_time` (the guard), back
+// off, replan from there, turn towards the path, go on. With the attempts used up, the guard
+// still stops the robot short of what it would hit.
 struct RecoverySpec {
   bool enabled = false;
   double window = 3.0;            // s
@@ -155,6 +158,8 @@ struct RecoverySpec {
   double turn_tolerance = 0.3;    // rad
   double turn_time = 4.0;         // s
   int max_attempts = 10;
+  double stop_distance = 0.05;  // m
+  double brake_time = 0.5;      // s
 };
 
 struct OutputSpec {

@@ -286,6 +286,8 @@ void visit_recovery(V& v, S& s) {
   v("turn_tolerance", s.turn_tolerance, Range{0.0, kPi, true, false});
   v("turn_time", s.turn_time, non_negative(1e3));
   v("max_attempts", s.max_attempts, between(0, 1e6));
+  v("stop_distance", s.stop_distance, non_negative(10.0));
+  v("brake_time", s.brake_time, non_negative(100.0));
 }
 
 // ---- reading ----------------------------------------------------------------------------------

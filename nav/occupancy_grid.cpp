@@ -204,7 +204,7 @@ float OccupancyGrid::cost_from_distance(std::int32_t cell) const {
 }
 
 void OccupancyGrid::commit() {
-  ++batch_;  // the rays since the last commit were one batch
+  ++batch_;           // the rays since the last commit were one batch
   if (batch_ == 0) {  // wrapped after 4 billion batches: stamps start again
     std::fill(miss_stamp_.begin(), miss_stamp_.end(), 0);
     std::fill(hit_stamp_.begin(), hit_stamp_.end(), 0);

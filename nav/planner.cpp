@@ -73,7 +73,9 @@ Planner::Cost Planner::step_cost(int direction, std::int32_t cell_units) {
 
 // The cost of moving from a cell to its neighbour `to` in `direction`, as this search sees the
 // costs (D* Lite: its snapshot; A*: its last search's).
-Planner::Cost Planner::edge(std::int32_t to, int direction) const { return step_cost(direction, cost_seen(to)); }
+Planner::Cost Planner::edge(std::int32_t to, int direction) const {
+  return step_cost(direction, cost_seen(to));
+}
 
 Planner::Key Planner::key_of(std::int32_t cell) const {
   const std::size_t c = static_cast<std::size_t>(cell);
@@ -188,7 +190,9 @@ std::int32_t Planner::planning_start(Point robot) const {
   const std::int32_t cell = grid_->cell_of(robot);
   if (cell < 0) return -1;
   // The map as the planner saw it at its last plan; the grid's own costs before the first.
-  auto open = [&](std::int32_t c) { return initialised_ ? cost_seen(c) != kBlockedUnits : !grid_->blocked(c); };
+  auto open = [&](std::int32_t c) {
+    return initialised_ ? cost_seen(c) != kBlockedUnits : !grid_->blocked(c);
+  };
   if (open(cell)) return cell;
   // Out of a blocked cell: the nearest open cell within the inflation (and two cells more).
   const int reach = static_cast<int>(std::ceil(grid_->inflation() / grid_->resolution())) + 2;
@@ -266,7 +270,8 @@ double Planner::fresh_astar_cost(Point from) {
     parent_.assign(grid_->cell_count(), -1);
   }
   astar_cost_.resize(grid_->cell_count());
-  for (std::size_t c = 0; c < astar_cost_.size(); ++c) astar_cost_[c] = units(grid_->cost(static_cast<std::int32_t>(c)));
+  for (std::size_t c = 0; c < astar_cost_.size(); ++c)
+    astar_cost_[c] = units(grid_->cost(static_cast<std::int32_t>(c)));
   // A* with its own state: save and restore D* Lite's.
   const PlannerAlgorithm algorithm = spec_.algorithm;
   std::vector<Cost> saved_g = g_;
@@ -275,7 +280,8 @@ double Planner::fresh_astar_cost(Point from) {
   spec_.algorithm = PlannerAlgorithm::AStar;
   const std::int32_t start = planning_start(from);
   double result = kInfinity;
-  if (start >= 0 && astar(start)) result = static_cast<double>(astar_cost_of_path_) / kUnit * grid_->resolution();
+  if (start >= 0 && astar(start))
+    result = static_cast<double>(astar_cost_of_path_) / kUnit * grid_->resolution();
   spec_.algorithm = algorithm;
   g_ = std::move(saved_g);
   drop_path();
@@ -392,8 +398,9 @@ std::size_t Planner::broken_invariants() const {
 
 double Planner::path_cost() const {
   if (!has_path_ || path_.empty()) return kInfinity;
-  const Cost cost =
-      spec_.algorithm == PlannerAlgorithm::DStarLite ? rhs_[static_cast<std::size_t>(path_.front())] : astar_cost_of_path_;
+  const Cost cost = spec_.algorithm == PlannerAlgorithm::DStarLite
+                        ? rhs_[static_cast<std::size_t>(path_.front())]
+                        : astar_cost_of_path_;
   return static_cast<double>(cost) / kUnit * grid_->resolution();
 }
 
@@ -486,7 +493,8 @@ bool Planner::update(Point robot, bool replan_due) {
     if (search) {
       initialised_ = true;
       fresh_ = false;
-      for (std::size_t c = 0; c < astar_cost_.size(); ++c) astar_cost_[c] = units(grid_->cost(static_cast<std::int32_t>(c)));
+      for (std::size_t c = 0; c < astar_cost_.size(); ++c)
+        astar_cost_[c] = units(grid_->cost(static_cast<std::int32_t>(c)));
       has_path_ = astar(start);
       ++replans_;
     }

@@ -160,6 +160,39 @@ void NavigatorState::update_layers(const Observation& o) {
   }
 }
 
+namespace {
+// The gaps ahead of and behind the footprint that a set of rays shows: hits within the
+// footprint's width (and 3 cm either side).
+void gaps_of(std::span<const RayReading> rays, const Footprint& f, double& front, double& rear) {
+  constexpr double kSideMargin = 0.03;
+  for (const RayReading& ray : rays) {
+    if (!ray.hit || !std::isfinite(ray.range)) continue;
+    const double x = ray.range * std::cos(ray.angle), y = ray.range * std::sin(ray.angle);
+    if (std::abs(y) > f.half_width + kSideMargin) continue;
+    if (x > 0.0) front = std::min(front, x - f.front);
+    if (x < 0.0) rear = std::min(rear, -x - f.rear);
+  }
+}
+}  // namespace
+
+void NavigatorState::measure_gaps(const Observation& o) {
+  sector_gaps_ = {};
+  gaps_of(o.sector_rays, context_.footprint, sector_gaps_.front, sector_gaps_.rear);
+  if (!o.scan.empty()) {
+    scan_gaps_ = {};
+    gaps_of(o.scan, context_.footprint, scan_gaps_.front, scan_gaps_.rear);
+    scan_at_ = o.pose.position();
+  }
+}
+
+double NavigatorState::front_gap(Point here) const {
+  return std::min(sector_gaps_.front, scan_gaps_.front - distance(here, scan_at_));
+}
+
+double NavigatorState::rear_gap(Point here) const {
+  return std::min(sector_gaps_.rear, scan_gaps_.rear - distance(here, scan_at_));
+}
+
 void NavigatorState::choose_goal(const Observation&) {
   goal_ = planner_ && planner_->has_path() ? planner_->subgoal() : context_.target;
 }
@@ -231,6 +264,10 @@ void NavigatorState::recover(const Observation& o) {
   };
   switch (mode_) {
     case NavMode::Track: {
+      // The guard: something straight ahead, closer than the robot needs to stop.
+      const double speed = std::max(0.0, o.forward_speed);
+      const bool blocked_ahead =
+          command_.speed > 0.0 && front_gap(here) < rs.stop_distance + speed * rs.brake_time;
       // Progress: over the window the robot moved at least min_progress, or it was turning (by
       // more than a quarter turn: a robot turning round towards its path is not stuck).
       const std::size_t slot = r.count % r.ring.size();
@@ -240,11 +277,12 @@ void NavigatorState::recover(const Observation& o) {
       r.ring[slot] = here;
       r.last_heading = o.pose.heading;
       ++r.count;
-      if (r.count < r.ring.size()) return;
+      if (r.count < r.ring.size() && !blocked_ahead) return;
       const Point before = r.ring[r.count % r.ring.size()];  // the oldest: a window ago
       constexpr double kTurning = 0.5 * std::numbers::pi;
-      if (distance(here, before) >= rs.min_progress || r.turned_sum > kTurning || r.attempts >= rs.max_attempts)
-        return;
+      if (blocked_ahead && r.attempts >= rs.max_attempts) command_.speed = 0.0;
+      const bool progress = distance(here, before) >= rs.min_progress || r.turned_sum > kTurning;
+      if ((!blocked_ahead && progress) || r.attempts >= rs.max_attempts) return;
       ++r.attempts;
       ++stats_.recoveries;
       mode_ = NavMode::Backoff;
@@ -254,7 +292,7 @@ void NavigatorState::recover(const Observation& o) {
     }
     case NavMode::Backoff: {
       const bool done = distance(here, r.from) >= rs.backoff_distance ||
-                        o.time - r.since >= rs.backoff_time ||
+                        o.time - r.since >= rs.backoff_time || rear_gap(here) < rs.stop_distance ||
                         !room_behind(map_.get(), o.pose, context_.footprint, 0.15);
       if (!done) {
         command_ = {-rs.backoff_speed, 0.0};
@@ -296,6 +334,7 @@ Command NavigatorState::step(const Observation& o) {
     command_ = {};
     return command_;
   }
+  if (recovery_) measure_gaps(o);
   update_layers(o);
   choose_goal(o);
 

@@ -122,6 +122,11 @@ class NavigatorState {
   void update_layers(const Observation& observation);
   void choose_goal(const Observation& observation);
   void recover(const Observation& observation);
+  void measure_gaps(const Observation& observation);
+  // The free distance ahead of the front edge and behind the rear edge, within the footprint's
+  // width, from the latest rays (the scan's less the distance driven since it).
+  double front_gap(Point here) const;
+  double rear_gap(Point here) const;
 
   const Navigator* navigator_;
   std::unique_ptr<fuzzy::Evaluator> evaluator_;
@@ -139,6 +144,13 @@ class NavigatorState {
   double next_scan_ = 0.0;
   double no_path_since_ = -1.0;
   double next_plan_ = 0.0;  // when the planner last lost its path (-1: it has one)
+  struct Gaps {
+    double front = 1e300;
+    double rear = 1e300;
+  };
+  Gaps sector_gaps_;  // this step's sector rays
+  Gaps scan_gaps_;    // the last scan's
+  Point scan_at_;     // where the last scan was taken
 
   std::unique_ptr<OccupancyGrid> map_;
   std::unique_ptr<Planner> planner_;

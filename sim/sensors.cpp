@@ -127,7 +127,8 @@ void Scanner::cover(double start_angle, double extent, Vec2 origin, double headi
   const double body = wrap_angle(start_angle - heading);  // (-pi, pi]
   auto test = [&](int index) {
     const Vec2 body_direction = directions_[static_cast<std::size_t>(index)];
-    const Vec2 direction{ch * body_direction.x - sh * body_direction.y, sh * body_direction.x + ch * body_direction.y};
+    const Vec2 direction{ch * body_direction.x - sh * body_direction.y,
+                         sh * body_direction.x + ch * body_direction.y};
     nav::RayReading& r = out[static_cast<std::size_t>(index)];
     const double reach = r.hit ? r.range : spec_.range;
     const std::uint32_t one[1] = {primitive};
@@ -185,7 +186,8 @@ void Scanner::read(const Pose2& pose, std::span<nav::RayReading> out, Random* no
       const double d = length(to);
       if (d - c.radius > spec_.range) continue;
       if (d <= c.radius) {  // inside the circle: every ray meets its outline
-        cover(pose.heading - std::numbers::pi, 2.0 * std::numbers::pi, origin, pose.heading, ch, sh, index, out);
+        cover(pose.heading - std::numbers::pi, 2.0 * std::numbers::pi, origin, pose.heading, ch, sh, index,
+              out);
         continue;
       }
       const double half = std::asin(std::min(1.0, c.radius / d));

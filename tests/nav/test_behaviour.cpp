@@ -99,9 +99,8 @@ TEST_CASE("recovery frees a robot facing a wall at the end of a dead-end corrido
   CHECK(m.collisions == 0);
   CHECK(m.recoveries >= 1);
   // Without its recovery layer the same navigator stays there.
-  const sim::Metrics without = run(s, navigator("planned.json", [](nav::NavigatorSpec& spec) {
-                                     spec.recovery.enabled = false;
-                                   }));
+  const sim::Metrics without =
+      run(s, navigator("planned.json", [](nav::NavigatorSpec& spec) { spec.recovery.enabled = false; }));
   INFO("without recovery: " << outcome(without));
   CHECK_FALSE(without.reached_goal);
 }

@@ -15,7 +15,8 @@ using fuzzynav::nav::DistanceMap;
 
 namespace {
 
-std::vector<std::int32_t> brute_force(const std::vector<bool>& obstacle, int width, int height, int max_distance) {
+std::vector<std::int32_t> brute_force(const std::vector<bool>& obstacle, int width, int height,
+                                      int max_distance) {
   std::vector<std::int32_t> out(obstacle.size(), DistanceMap::kFar);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
@@ -79,7 +80,7 @@ TEST_CASE("distances are in cells, far beyond the maximum", "[distance_map]") {
   map.update();
   CHECK(map.distance(10 * 20 + 10) == 0.0);
   CHECK(map.distance(10 * 20 + 13) == 3.0);
-  CHECK(map.distance(14 * 20 + 13) == 5.0);  // 3-4-5
+  CHECK(map.distance(14 * 20 + 13) == 5.0);                        // 3-4-5
   CHECK(map.squared_distance(10 * 20 + 16) == DistanceMap::kFar);  // 6 > 5
   CHECK(std::isinf(map.distance(0)));
   map.remove_obstacle(10 * 20 + 10);

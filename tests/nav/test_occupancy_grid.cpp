@@ -90,11 +90,11 @@ TEST_CASE("the clearance cost decays over the band beyond the inflation; the goa
   spec.clearance = 0.5;
   OccupancyGrid grid(spec, {0.0, 0.0}, {4.0, 2.0}, 0.3, 4.0);
   grid.set_goal_region({1.55, 1.05}, 0.35);  // cells 12-18 of row 10
-  grid.set_occupied(10 * 40 + 20, true);  // centre (2.05, 1.05)
+  grid.set_occupied(10 * 40 + 20, true);     // centre (2.05, 1.05)
   grid.commit();
   auto cost_at = [&](int i) { return grid.cost(10 * 40 + i); };
   CHECK(cost_at(20) == kBlocked);
-  CHECK(cost_at(19) == kBlocked);                    // 0.1 m from it
+  CHECK(cost_at(19) == kBlocked);  // 0.1 m from it
   CHECK(cost_at(21) == kBlocked);
   CHECK(cost_at(18) == Approx(1.0 + 4.0).epsilon(1e-6));  // 0.2 m, but in the goal disc: not blocked
   CHECK(cost_at(17) == Approx(1.0 + 4.0 * std::pow((0.8 - 0.3) / 0.5, 2)).epsilon(1e-5));

@@ -36,7 +36,8 @@ struct Grid {
     spec.enabled = true;
     spec.resolution = 0.1;
     spec.clearance = 0.0;
-    grid = std::make_unique<OccupancyGrid>(spec, Point{0.0, 0.0}, Point{width * 0.1, height * 0.1}, inflation, 0.0);
+    grid = std::make_unique<OccupancyGrid>(spec, Point{0.0, 0.0}, Point{width * 0.1, height * 0.1}, inflation,
+                                           0.0);
   }
   Point centre(int i, int j) const { return {(i + 0.5) * 0.1, (j + 0.5) * 0.1}; }
   std::int32_t cell(int i, int j) const { return j * grid->width() + i; }
