@@ -323,6 +323,7 @@ TEST_CASE("runner: summaries count the outcomes and do not depend on the record 
   const auto& dynamic = summary["configurations"][1];
   CHECK(dynamic["collision_rate"] == Approx(1.0 / 3).margin(1e-6));
   CHECK(dynamic["stuck_rate"] == Approx(1.0 / 3).margin(1e-6));
+  CHECK(dynamic["unreachable_rate"] == 0.0);
   CHECK(dynamic["goal_rate"] == Approx(2.0 / 3).margin(1e-6));
   // Trip times of the runs that reached the goal: 10 and 30 s.
   CHECK(dynamic["trip_time_s"]["count"] == 2);
@@ -335,7 +336,19 @@ TEST_CASE("runner: summaries count the outcomes and do not depend on the record 
   CHECK(summary["worst_worlds"][1]["world"] == "c");
   CHECK(summary["worst_worlds"][2]["world"] == "a");
   const std::string md = summary_markdown(sorted, info);
-  CHECK(md.find(
-            "| dynamic | 0.75 | 3 | 33 % | 33 % | 0 % | 33 % | 0 % | 0.167 | 20.0 | 20.0 | 28.0 | 30.0 |") !=
-        std::string::npos);
+  CHECK(md.find("| dynamic | 0.75 | 3 | 33 % | 33 % | 0 % | 33 % | 0 % | 0 % | 0.167 | 20.0 | 20.0 | 28.0 | "
+                "30.0 |") != std::string::npos);
+}
+
+TEST_CASE("runner: a run that ended unreachable counts in unreachable_rate, not as stuck", "[runner]") {
+  Tally tally;
+  RunRecord unreachable;
+  unreachable.end_reason = "unreachable";
+  RunRecord stuck;
+  stuck.end_reason = "stuck";
+  tally.add(unreachable);
+  tally.add(stuck);
+  CHECK(tally.unreachable == 1);
+  CHECK(tally.stuck == 1);
+  CHECK(tally.rate(tally.unreachable) == 0.5);
 }

@@ -84,7 +84,7 @@ TEST_CASE("a ray's cells follow its direction, whatever the quadrant", "[map]") 
   }
 }
 
-TEST_CASE("the clearance cost decays over the band beyond the inflation; the goal disc is never inflated",
+TEST_CASE("the clearance cost decays over the band beyond the inflation, and the goal disc is never inflated",
           "[map]") {
   MapSpec spec = spec_at(0.1);
   spec.clearance = 0.5;
