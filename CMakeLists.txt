@@ -58,7 +58,7 @@ endif()
 # fuzz/: libFuzzer targets (FUZZYNAV_FUZZ) or, in the normal builds, their replay tests.
 if(FUZZYNAV_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "FUZZYNAV_FUZZ needs clang (libFuzzer): use `cmake --preset fuzz`")
+    message(FATAL_ERROR "FUZZYNAV_FUZZ needs clang (libFuzzer): use `cmake --preset asan` or `--preset fuzz`")
   endif()
   add_subdirectory(fuzz)
 elseif(FUZZYNAV_BUILD_TESTS)

@@ -7,7 +7,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 BUILD_DIR_release := build
 BUILD_DIR_debug := build-debug
 BUILD_DIR_asan := build-asan
-BUILD_DIR_fuzz := build-fuzz
+BUILD_DIR_fuzz := build-asan
 BUILD_DIR := $(BUILD_DIR_$(PRESET))
 FUZZYNAV := $(BUILD_DIR)/bin/fuzzynav
 
@@ -33,8 +33,9 @@ demo: build
 bench: build
 	@for b in $(BUILD_DIR)/bin/bench_*; do [ -x "$$b" ] && "$$b"; done; true
 
-# make fuzz FUZZ_SECONDS=N: builds the libFuzzer targets (the fuzz preset, clang) and runs each
-# for N seconds (FUZZ_JOBS at a time); fails on a crash, leak, timeout or OOM (docs/reliability.md).
+# make fuzz FUZZ_SECONDS=N: builds the libFuzzer targets (the fuzz preset: the asan preset's
+# clang build in build-asan, which `make test PRESET=asan` also uses) and runs each for N seconds
+# (FUZZ_JOBS at a time); fails on a crash, leak, timeout or OOM (docs/reliability.md).
 FUZZ_SECONDS ?= 60
 FUZZ_JOBS ?= 1
 fuzz: deps
@@ -52,6 +53,8 @@ format-check:
 	@bad=$$(find $(SOURCE_DIRS) \( -name '*.cpp' -o -name '*.hpp' \) | sort | while read -r f; do \
 	  clang-format --dry-run -Werror "$$f" >/dev/null 2>&1 || echo "  $$f"; done); \
 	if [ -n "$$bad" ]; then echo "not formatted as .clang-format says (run: make format):"; echo "$$bad"; exit 1; fi
+	@heavy=$$(grep -l '#include <CLI/CLI.hpp>' apps/*.cpp apps/*.hpp fuzz/*.cpp 2>/dev/null | grep -v '^apps/main.cpp$$'); \
+	if [ -n "$$heavy" ]; then echo "include <CLI/App.hpp>, not <CLI/CLI.hpp> (apps/cli_options.hpp says why):"; echo "$$heavy"; exit 1; fi
 
 clean:
 	@rm -rf build build-debug build-asan build-fuzz

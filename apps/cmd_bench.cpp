@@ -1,7 +1,7 @@
 // fuzzynav bench SUITE --out DIR: every world x controller x mu of a benchmark suite, in parallel,
 // one JSON line per run appended to DIR/runs.jsonl, then DIR/summary.json, DIR/summary.md and
 // DIR/report.html (docs/benchmarks.md). The bench itself is experiment::run_bench.
-#include <CLI/CLI.hpp>
+#include <CLI/App.hpp>
 
 #include <algorithm>
 #include <cstdio>

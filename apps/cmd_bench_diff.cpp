@@ -2,7 +2,7 @@
 // compared run by run: per controller x mu the deltas, the runs gained and lost with their end
 // reasons, DIR/diff.json and DIR/report.html with both traces on one map for every world that
 // changed (experiment::diff_experiments). Exit 1 when the two are not comparable.
-#include <CLI/CLI.hpp>
+#include <CLI/App.hpp>
 
 #include <algorithm>
 #include <cstdio>

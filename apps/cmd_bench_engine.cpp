@@ -12,7 +12,7 @@
 // Times are the thread's CPU time (CLOCK_THREAD_CPUTIME_ID), so that other processes on a
 // shared machine do not count; the wall-clock medians are reported as well
 // (native_wall_ns_per_eval, fuzzylite_wall_ns_per_eval).
-#include <CLI/CLI.hpp>
+#include <CLI/App.hpp>
 #include <fl/Headers.h>
 #include <nlohmann/json.hpp>
 

@@ -2,7 +2,7 @@
 // (or of separate runs of the same suite) into one, with the summaries and the report of the
 // whole (experiment::merge_benches). Refuses directories made from other suites or inputs, runs
 // found twice and records that are not runs of the benches' plan.
-#include <CLI/CLI.hpp>
+#include <CLI/App.hpp>
 
 #include <algorithm>
 #include <cstdio>

@@ -2,7 +2,7 @@
 // extensions). A conversion the output format cannot express exactly is refused, naming what
 // would be lost; the output is written to a temporary file and renamed, so a failed run leaves
 // no partial file and an existing OUT untouched.
-#include <CLI/CLI.hpp>
+#include <CLI/App.hpp>
 
 #include <iostream>
 #include <memory>

@@ -4,7 +4,7 @@
 // A numeric fault (a non-finite state, input or tire force) ends the drive as it ends a run
 // (sim/run.hpp, "diverged"): the trace holds the rows up to the last finite state, the error
 // line names the time and the variable in sim's words, and the exit status is 1.
-#include <CLI/CLI.hpp>
+#include <CLI/App.hpp>
 
 #include <chrono>
 #include <cmath>

@@ -9,7 +9,7 @@
 // name=value arguments may supply inputs the file lacks), otherwise in the rulebase's input
 // order; rows are evaluated in order with one engine state, as a time series (lock-previous
 // carries over from row to row).
-#include <CLI/CLI.hpp>
+#include <CLI/App.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>

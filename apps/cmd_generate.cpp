@@ -1,6 +1,6 @@
 // fuzzynav generate KIND --seed S [settings] -o FILE.json: one seeded benchmark world (maze, barn,
 // room) as a scenario file, with its optimal path length in metadata (docs/benchmarks.md).
-#include <CLI/CLI.hpp>
+#include <CLI/App.hpp>
 
 #include <cstdio>
 #include <filesystem>

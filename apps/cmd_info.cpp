@@ -1,5 +1,6 @@
 // fuzzynav info: what this build is made of (for bug reports and reproducibility notes).
-#include <CLI/CLI.hpp>
+#include <CLI/App.hpp>
+#include <CLI/Version.hpp>
 #include <Eigen/Core>
 #include <boost/version.hpp>
 #include <fl/Headers.h>

@@ -11,7 +11,7 @@
 // (a fresh state per point). The SVG is written through sim::write_file_atomic, so a failed run
 // leaves no partial file. Units on the axes come from a trailing "(unit)" in a variable's
 // description, e.g. "reference forward speed (m/s)".
-#include <CLI/CLI.hpp>
+#include <CLI/App.hpp>
 
 #include <algorithm>
 #include <cmath>

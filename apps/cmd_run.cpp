@@ -2,7 +2,7 @@
 // vehicle), writing DIR/metrics.json, DIR/trace.csv and DIR/scenario.json.
 #include "apps/cmd_run.hpp"
 
-#include <CLI/CLI.hpp>
+#include <CLI/App.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // fuzzynav sweep SCENARIO (--set POINTERS=LIST | --scale POINTERS=LIST)... --out DIR: a metric's
 // dependence on any parameter of the scenario or the vehicle file, over the grid the options
 // span (docs/benchmarks.md, "Sweeps"). The sweep itself is experiment::run_sweep.
-#include <CLI/CLI.hpp>
+#include <CLI/App.hpp>
 
 #include <algorithm>
 #include <cstdio>

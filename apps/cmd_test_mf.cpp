@@ -6,7 +6,7 @@
 // (a fresh state per evaluation), each broken condition is one line on stderr, and a summary
 // goes to stdout. Exit status: 0 every case passed, 1 a case failed or the file is invalid,
 // 2 usage error.
-#include <CLI/CLI.hpp>
+#include <CLI/App.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>

@@ -8,7 +8,7 @@
 // loaded), and reports are printed at the end. Further checks on a loaded model (e.g. a
 // coverage analysis with its own options) belong in run_model_checks: they add diagnostics and
 // JSON fields to the report, and their options to ValidateOptions and setup_validate.
-#include <CLI/CLI.hpp>
+#include <CLI/App.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cmath>

@@ -41,6 +41,11 @@ function(fuzzynav_add_module name)
     # consumer project of an installed sanitized build.
     target_link_options(${target} INTERFACE -fsanitize=address,undefined)
   endif()
+  if(FUZZYNAV_FUZZ)
+    # The libraries carry libFuzzer's coverage instrumentation (the fuzz targets link
+    # -fsanitize=fuzzer); tests and the program do not need it, so they do not pay for it.
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
   install(TARGETS ${target} EXPORT fuzzynavTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

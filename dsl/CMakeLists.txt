@@ -30,3 +30,9 @@ fuzzynav_add_module(dsl
     detail/spec.cpp
   PUBLIC_DEPS fuzzynav::fuzzy_engine fuzzynav::common
   PRIVATE_DEPS nlohmann_json::nlohmann_json Boost::headers)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # clang (not g++) warns on Spirit X3's `a >> b > c` (-Woverloaded-shift-op-parentheses): the
+  # precedence is X3's documented idiom (>> binds tighter than >, as intended), so the warning
+  # is off for the grammar library when clang builds it. Added after the project's -Wall.
+  target_compile_options(fuzzynav_dsl PRIVATE -Wno-overloaded-shift-op-parentheses)
+endif()

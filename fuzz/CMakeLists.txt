@@ -1,8 +1,9 @@
 # Fuzzing (issue 10, docs/reliability.md). One target per reader; each target's source defines
 # LLVMFuzzerTestOneInput and is built in one of two ways:
-#   - FUZZYNAV_FUZZ=ON (the `fuzz` preset, clang): a libFuzzer executable fuzz_<name>
-#     (-fsanitize=fuzzer,address,undefined; the libraries get fuzzer-no-link from the preset),
-#     run by fuzz/run-fuzzers (`make fuzz FUZZ_SECONDS=N`);
+#   - FUZZYNAV_FUZZ=ON (the `asan` preset, clang, whose build also holds the sanitized test suite;
+#     the `fuzz` preset is the same build, fuzz targets only): a libFuzzer executable
+#     fuzz_<name> (-fsanitize=fuzzer,address,undefined; the libraries get fuzzer-no-link from
+#     fuzzynav_add_module), run by fuzz/run-fuzzers (`make fuzz FUZZ_SECONDS=N`);
 #   - the normal builds (tests on): replay_fuzz_<name>, the same entry point with a main() that
 #     replays files, and a ctest test that replays the seed corpus plus every input a fuzzer
 #     ever crashed on (tests/regressions/<name>/), so a fixed crash stays fixed.
@@ -12,13 +13,6 @@
 # seed corpus (listed for fuzz/run-fuzzers in <build>/fuzz/<name>.seeds).
 
 set(FUZZYNAV_FUZZ_TARGETS "" CACHE INTERNAL "")
-
-if(FUZZYNAV_FUZZ)
-  # clang (not g++) warns on Spirit X3's `a >> b > c` (-Woverloaded-shift-op-parentheses): the
-  # precedence is X3's documented idiom (>> binds tighter than >, as intended), so the warning
-  # is off for the grammar library in the clang build only. Added after the project's -Wall.
-  target_compile_options(fuzzynav_dsl PRIVATE -Wno-overloaded-shift-op-parentheses)
-endif()
 
 add_library(fuzzynav_fuzz_support STATIC fuzz_support.cpp)
 target_link_libraries(fuzzynav_fuzz_support PUBLIC fuzzynav::dsl fuzzynav::fuzzy_engine)

@@ -76,7 +76,7 @@ TEST_CASE("sweep: the issue's example writes 8 records, summary.csv and a report
   const std::vector<double> factors{1, 0.1, 0.03, 0.01};
   for (std::size_t i = 0; i < records.size(); ++i) {
     const auto& rec = records[i];
-    CHECK(rec["point"] == nlohmann::json::array({factors[i / 2]}));
+    CHECK(rec["point"] == nlohmann::ordered_json::array({factors[i / 2]}));
     CHECK(rec["controller"] == (i % 2 == 0 ? "kinematic" : "dynamic"));
     CHECK(rec["mu"] == 0.75);  // the labyrinth's floor
     // Each pointer with the value it got: Table A1's B times the factor.
@@ -123,7 +123,7 @@ TEST_CASE("sweep: a record equals fuzzynav run with the same settings", "[cli][s
     std::ofstream(files / "scenario.json") << scenario.dump(2);
   }
   // Record 1: point (0.1, 1.5), dynamic control.
-  REQUIRE(records[1]["point"] == nlohmann::json::array({0.1, 1.5}));
+  REQUIRE(records[1]["point"] == nlohmann::ordered_json::array({0.1, 1.5}));
   REQUIRE(records[1]["controller"] == "dynamic");
   const fs::path run_dir = files / "run";
   const auto run =
@@ -133,7 +133,7 @@ TEST_CASE("sweep: a record equals fuzzynav run with the same settings", "[cli][s
   REQUIRE(run.exit_code == 0);
   check_record_is_run(records[1], run_dir);
   // Record 2: point (0.1, 2) is the scenario's own sensors, kinematic, through --vehicle alone.
-  REQUIRE(records[2]["point"] == nlohmann::json::array({0.1, 2.0}));
+  REQUIRE(records[2]["point"] == nlohmann::ordered_json::array({0.1, 2.0}));
   const fs::path run2 = files / "run2";
   REQUIRE(run_fuzzynav({"run", "scenarios/paper_s_bend_low_mu.json", "--vehicle",
                         (files / "vehicle.json").string(), "--controller", "kinematic", "-o", run2.string()})
@@ -192,9 +192,9 @@ TEST_CASE("sweep: --set and --scale span the grid in the order given", "[cli][sw
   REQUIRE(r.exit_code == 0);
   const std::vector<nlohmann::ordered_json> records = records_of(out);
   REQUIRE(records.size() == 4);
-  CHECK(records[0]["point"] == nlohmann::json::array({2.0, 1.0}));
-  CHECK(records[1]["point"] == nlohmann::json::array({2.0, 1.2}));
-  CHECK(records[2]["point"] == nlohmann::json::array({1.5, 1.0}));
+  CHECK(records[0]["point"] == nlohmann::ordered_json::array({2.0, 1.0}));
+  CHECK(records[1]["point"] == nlohmann::ordered_json::array({2.0, 1.2}));
+  CHECK(records[2]["point"] == nlohmann::ordered_json::array({1.5, 1.0}));
   CHECK(records[1]["parameters"]["vehicle:/inertia/mass/value"] == 24.0);
 }
 

@@ -86,7 +86,7 @@ TEST_CASE("sweep: LIST is v1,v2,..., A:B:N or A:B:N:log", "[sweep]") {
            {"nan", "values must be numbers, got 'nan'"},
            {"inf", "values must be numbers, got 'inf'"}}) {
     INFO(text);
-    const std::string error = usage_error([&] { parse_sweep_list(text, true, "--scale X"); });
+    const std::string error = usage_error([&t = text] { parse_sweep_list(t, true, "--scale X"); });
     CHECK(error.rfind("--scale X: ", 0) == 0);
     CHECK(error.find(message) != std::string::npos);
   }
@@ -112,7 +112,8 @@ TEST_CASE("sweep: options name their pointers, the grid is their product", "[swe
            {"/a~2b=1", "'~' must be followed by 0 or 1"},
            {"/ground/mu=", "the list of values is empty"}}) {
     INFO(text);
-    CHECK(usage_error([&] { parse_sweep_option(text, SweepMode::Set); }).find(message) != std::string::npos);
+    CHECK(usage_error([&t = text] { parse_sweep_option(t, SweepMode::Set); }).find(message) !=
+          std::string::npos);
   }
   CHECK(usage_error([&] {
           parse_sweep_option("/name=fast", SweepMode::Scale);
@@ -236,7 +237,7 @@ TEST_CASE("sweep: the same records on 1 and 2 threads, and summary.csv has a row
     REQUIRE(keys.size() > 5);
     CHECK(std::vector<std::string>(keys.begin(), keys.begin() + 5) ==
           std::vector<std::string>{"point", "parameters", "controller", "mu", "reached_goal"});
-    CHECK(first["point"] == nlohmann::json::array({2.0}));
+    CHECK(first["point"] == nlohmann::ordered_json::array({2.0}));
     CHECK(first["parameters"]["/sensors/range"] == 2.0);
     CHECK(first["controller"] == "kinematic");
     CHECK(first["mu"] == 0.45);

@@ -16,7 +16,6 @@ using interval::Interval;
 using interval::membership;
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Random instances of every term type usable in an antecedent (Linear is tested apart).
 std::vector<TermShape> random_terms(std::mt19937_64& rng) {
