@@ -91,6 +91,9 @@ function(fuzzynav_add_test module)
     FUZZYNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FUZZYNAV_BINARY_DIR="${PROJECT_BINARY_DIR}")
   fuzzynav_test_flags(${target})
+  # Catch2's single header is parsed once per test executable, not once per test file (about
+  # 1.9 s of each test file's compile time with g++ and with clang).
+  target_precompile_headers(${target} PRIVATE <catch2/catch.hpp>)
   # --warn NoTests: a ctest entry whose name no longer selects its test case (e.g. a name
   # with a ";", which catch_discover_tests splits) fails instead of passing silently.
   catch_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} EXTRA_ARGS --warn NoTests

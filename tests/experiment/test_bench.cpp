@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kSuite = std::string(FUZZYNAV_SOURCE_DIR) + "/tests/cli/data/bench_tiny.json";
+const std::string kSuite = FUZZYNAV_SOURCE_DIR "/tests/cli/data/bench_tiny.json";
 
 fs::path scratch(const std::string& name) {
   const fs::path dir =
