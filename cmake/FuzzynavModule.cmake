@@ -41,6 +41,11 @@ function(fuzzynav_add_module name)
     # consumer project of an installed sanitized build.
     target_link_options(${target} INTERFACE -fsanitize=address,undefined)
   endif()
+  if(FUZZYNAV_FUZZ)
+    # The libraries carry libFuzzer's coverage instrumentation (the fuzz targets link
+    # -fsanitize=fuzzer); tests and the program do not need it, so they do not pay for it.
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
   install(TARGETS ${target} EXPORT fuzzynavTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -86,6 +91,9 @@ function(fuzzynav_add_test module)
     FUZZYNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FUZZYNAV_BINARY_DIR="${PROJECT_BINARY_DIR}")
   fuzzynav_test_flags(${target})
+  # Catch2's single header is parsed once per test executable, not once per test file (about
+  # 1.9 s of each test file's compile time with g++ and with clang).
+  target_precompile_headers(${target} PRIVATE <catch2/catch.hpp>)
   # --warn NoTests: a ctest entry whose name no longer selects its test case (e.g. a name
   # with a ";", which catch_discover_tests splits) fails instead of passing silently.
   catch_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} EXTRA_ARGS --warn NoTests
