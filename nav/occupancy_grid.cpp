@@ -50,6 +50,7 @@ OccupancyGrid::OccupancyGrid(const MapSpec& spec, Point min_corner, Point max_co
       resolution_(spec.resolution),
       inflation_(inflation),
       clearance_weight_(clearance_weight),
+      min_log_odds_(static_cast<float>(spec.min_log_odds)),
       distances_(shape_of(min_corner, max_corner, spec.resolution).width,
                  shape_of(min_corner, max_corner, spec.resolution).height,
                  reach_cells(inflation, spec.clearance, spec.resolution)) {
@@ -111,6 +112,8 @@ void OccupancyGrid::observe(std::int32_t cell, float delta, bool is_hit) {
     ++known_count_;
   }
   float& l = log_odds_[c];
+  // A known cell already saturated free stays so under a miss: nothing to clamp or mark.
+  if (!is_hit && delta <= 0.0f && l == min_log_odds_) return;
   l = std::clamp(l + delta, static_cast<float>(spec_.min_log_odds), static_cast<float>(spec_.max_log_odds));
   mark(cell, l > static_cast<float>(spec_.occupied));
 }
@@ -158,8 +161,9 @@ void OccupancyGrid::integrate_ray(Point from, double angle, double range, bool h
   const float miss = static_cast<float>(spec_.miss), hit_delta = static_cast<float>(spec_.hit);
   for (int n = 0;; ++n) {
     const std::int32_t cell = j * width_ + i;
-    const bool last = (i == end_i && j == end_j) || n >= steps;
-    if (last) {
+    // Each step moves one cell along i or j, and the end is `steps` such moves away: the
+    // walk reaches it at step `steps` at the earliest, and stops there at the latest.
+    if (n >= steps) {
       observe(cell, hit ? hit_delta : miss, hit);
       return;
     }

@@ -99,6 +99,7 @@ class OccupancyGrid {
   int height_ = 0;
   double inflation_;
   double clearance_weight_;
+  float min_log_odds_;  // spec_.min_log_odds as the cells store it
   std::vector<float> log_odds_;
   std::vector<std::uint8_t> occupied_;
   std::vector<std::uint8_t> known_;

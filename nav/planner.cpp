@@ -39,6 +39,8 @@ Planner::Planner(const OccupancyGrid& grid, const PlannerSpec& spec, Point targe
   path_.reserve(cells);
   pending_flag_.assign(cells, 0);
   pending_.reserve(cells);
+  touched_.assign(cells, 0);
+  touched_list_.reserve(cells);
   if (spec.algorithm == PlannerAlgorithm::AStar) {
     closed_.assign(cells, 0);
     parent_.assign(cells, -1);
@@ -56,6 +58,7 @@ Planner::Cost Planner::heuristic(std::int32_t a, std::int32_t b) const {
 
 std::int32_t Planner::units(float cost) {
   if (cost == kBlocked) return kBlockedUnits;
+  if (cost == 1.0f) return static_cast<std::int32_t>(kUnit);  // most cells: llround(kUnit)
   return static_cast<std::int32_t>(std::llround(static_cast<double>(cost) * static_cast<double>(kUnit)));
 }
 
@@ -180,9 +183,19 @@ bool Planner::apply_changes(std::span<const std::int32_t> cells) {
         rhs_[ni] = std::min(rhs_[ni], add(c_new, g_[vi]));
       else if (rhs_[ni] == add(c_old, g_[vi]))
         rhs_[ni] = best_successor(n);
-      update_vertex(n);
+      // Its place in the open list once, after all the changes: g, km and the start do not
+      // change meanwhile, so the key is the one its last update would have given it.
+      if (!touched_[ni]) {
+        touched_[ni] = 1;
+        touched_list_.push_back(n);
+      }
     }
   }
+  for (std::int32_t n : touched_list_) {
+    touched_[static_cast<std::size_t>(n)] = 0;
+    update_vertex(n);
+  }
+  touched_list_.clear();
   return any;
 }
 

@@ -118,6 +118,8 @@ class Planner {
   std::vector<std::int32_t> astar_cost_;  // the costs of A*'s last search
   std::vector<std::uint8_t> pending_flag_;
   std::vector<std::int32_t> pending_;  // cells whose cost changed since the last plan
+  std::vector<std::uint8_t> touched_;  // apply_changes: queued in touched_list_
+  std::vector<std::int32_t> touched_list_;
   detail::IndexedHeap<Key> open_;
   std::vector<std::uint8_t> closed_;  // A*
   std::vector<std::int32_t> parent_;  // A*

@@ -37,6 +37,7 @@ class IndexedHeap {
     }
     const std::size_t at = static_cast<std::size_t>(position_[c]);
     const bool smaller = key < heap_[at].key;
+    if (!smaller && !(heap_[at].key < key)) return;  // the same key: nothing moves
     heap_[at].key = key;
     if (smaller)
       up(at);
@@ -67,39 +68,40 @@ class IndexedHeap {
     std::int32_t cell;
   };
 
-  bool less(std::size_t a, std::size_t b) const {
-    const Entry& ea = heap_[a];
-    const Entry& eb = heap_[b];
-    if (ea.key < eb.key) return true;
-    if (eb.key < ea.key) return false;
-    return ea.cell < eb.cell;
+  // Whether entry a goes before entry b: by key, ties by cell.
+  static bool before(const Entry& a, const Entry& b) {
+    if (a.key < b.key) return true;
+    if (b.key < a.key) return false;
+    return a.cell < b.cell;
   }
   void place(std::size_t at, const Entry& entry) {
     heap_[at] = entry;
     position_[static_cast<std::size_t>(entry.cell)] = static_cast<std::int32_t>(at);
   }
+  // Sifting moves a hole instead of swapping: the same moves as swaps, one write per level.
   void up(std::size_t at) {
+    const Entry moving = heap_[at];
     while (at > 0) {
       const std::size_t parent = (at - 1) / 2;
-      if (!less(at, parent)) break;
-      const Entry moving = heap_[at];
+      if (!before(moving, heap_[parent])) break;
       place(at, heap_[parent]);
-      place(parent, moving);
       at = parent;
     }
+    place(at, moving);
   }
   void down(std::size_t at) {
+    const Entry moving = heap_[at];
+    const std::size_t size = heap_.size();
     for (;;) {
       const std::size_t left = 2 * at + 1, right = left + 1;
-      std::size_t smallest = at;
-      if (left < heap_.size() && less(left, smallest)) smallest = left;
-      if (right < heap_.size() && less(right, smallest)) smallest = right;
-      if (smallest == at) break;
-      const Entry moving = heap_[at];
+      if (left >= size) break;
+      std::size_t smallest = left;
+      if (right < size && before(heap_[right], heap_[left])) smallest = right;
+      if (!before(heap_[smallest], moving)) break;
       place(at, heap_[smallest]);
-      place(smallest, moving);
       at = smallest;
     }
+    place(at, moving);
   }
   void remove_at(std::size_t at) {
     const std::size_t last = heap_.size() - 1;

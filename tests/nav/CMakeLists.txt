@@ -1,4 +1,4 @@
 fuzzynav_add_test(nav
   SOURCES test_navigator_file.cpp test_features.cpp test_distance_map.cpp test_occupancy_grid.cpp
-          test_planner.cpp test_paper_identity.cpp test_behaviour.cpp
+          test_planner.cpp test_paper_identity.cpp test_behaviour.cpp test_indexed_heap.cpp
   LIBS fuzzynav::nav fuzzynav::experiment fuzzynav::sim fuzzynav::dsl nlohmann_json::nlohmann_json)
