@@ -1,6 +1,7 @@
 add_subdirectory(common)
 add_subdirectory(fuzzy_engine)
 add_subdirectory(dsl)
+add_subdirectory(export_c)
 add_subdirectory(vehicle)
 add_subdirectory(control)
 add_subdirectory(sim)

@@ -1,0 +1,148 @@
+// The exported C against the engine, on the whole differential corpus, built with gcc and with
+// clang under -std=c99 -pedantic -Wall -Wextra -Werror (issue 17).
+//
+// Environment, for a wider sweep than CI's:
+//   FUZZYNAV_EXPORT_ENGINES=N  random fuzzylite engines per compiler (default 100, 30 in the
+//                              sanitizer build; a third as many MATLAB ones besides)
+//   FUZZYNAV_EXPORT_SEED=S     their generator's seed (default 20240611; clang's run takes S + 2,
+//                              so that the two compilers see different engines)
+//   FUZZYNAV_EXPORT_KEEP=1     keep the generated files (in TMPDIR/fuzzynav_export_c_PID)
+//   FUZZYNAV_TEST_GCC, FUZZYNAV_TEST_CLANG  the compilers to use
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "corpus.hpp"
+#include "fuzzy_engine/engine.hpp"
+
+namespace fz = fuzzynav::fuzzy;
+using namespace fuzzynav::test;
+
+namespace {
+
+std::uint64_t env_or(const char* name, std::uint64_t fallback) {
+  const char* value = std::getenv(name);
+  return value && *value ? std::strtoull(value, nullptr, 10) : fallback;
+}
+
+std::filesystem::path scratch(const std::string& name) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("fuzzynav_export_c_" + std::to_string(::getpid())) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// FUZZYNAV_EXPORT_KEEP=1 keeps the generated files (printed) for a look.
+struct Cleanup {
+  ~Cleanup() {
+    if (env_or("FUZZYNAV_EXPORT_KEEP", 0) != 0) return;
+    std::error_code ignored;
+    std::filesystem::remove_all(
+        std::filesystem::temp_directory_path() / ("fuzzynav_export_c_" + std::to_string(::getpid())),
+        ignored);
+  }
+} cleanup;
+
+#ifdef FUZZYNAV_TEST_SANITIZED
+constexpr std::uint64_t kDefaultEngines = 30;
+#else
+constexpr std::uint64_t kDefaultEngines = 100;
+#endif
+
+// The corpus: every file, the random fuzzylite engines, the random MATLAB ones. The C compile
+// is what costs (gcc -O2: ~70 ms per random engine, so the default keeps this test near 10 s);
+// a wider sweep goes through FUZZYNAV_EXPORT_ENGINES.
+std::vector<Case> corpus(std::uint64_t seed_offset) {
+  const std::uint64_t seed = env_or("FUZZYNAV_EXPORT_SEED", 20240611) + seed_offset;
+  const std::uint64_t engines = env_or("FUZZYNAV_EXPORT_ENGINES", kDefaultEngines);
+  std::vector<Case> cases = file_cases(200, seed);
+  for (Case& c : random_cases(engines, seed, false)) cases.push_back(std::move(c));
+  for (Case& c : random_cases(engines / 3, seed + 1, true)) cases.push_back(std::move(c));
+  return cases;
+}
+
+std::string describe(const Case& c, std::size_t row, std::size_t output, double ours, double engine) {
+  std::ostringstream out;
+  out.precision(17);
+  out << c.label << ", row " << row << ", output " << c.model.outputs[output].name << ": C " << ours
+      << ", engine " << engine << "\ninputs:";
+  for (double x : c.inputs[row]) out << ' ' << x;
+  return out.str();
+}
+
+// Every output of every case within 1e-12 of the engine (relative to the output's scale: the
+// larger of |value| and the range width). The C code performs the engine's operations in the
+// engine's order except the Centroid's sums of the common Maximum/Minimum case, which it splits
+// into 4 partial sums for SIMD: those differ from the engine's (16 partial sums) by a few ulps
+// of the sums (~1e-16 relative to the range), far inside 1e-12; everything else is bit-identical.
+void check(const std::vector<Case>& cases, const CRun& run, double relative) {
+  if (!run.error.empty()) FAIL(run.error);
+  REQUIRE(run.outputs.size() == cases.size());
+  std::size_t compared = 0, finite = 0, identical = 0;
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const Case& c = cases[k];
+    const auto expected = engine_outputs(c);
+    for (std::size_t r = 0; r < c.inputs.size(); ++r) {
+      bool nan_input = false;
+      for (double x : c.inputs[r]) nan_input = nan_input || std::isnan(x);
+      if (run.status[k][r] != (nan_input ? 1 : 0))
+        FAIL(c.label << ", row " << r << ": status " << run.status[k][r]);
+      for (std::size_t o = 0; o < expected[r].size(); ++o) {
+        const double width = c.model.outputs[o].maximum - c.model.outputs[o].minimum;
+        ++compared;
+        finite += !std::isnan(expected[r][o]);
+        identical += run.outputs[k][r][o] == expected[r][o] ||
+                     (std::isnan(run.outputs[k][r][o]) && std::isnan(expected[r][o]));
+        if (!agree(run.outputs[k][r][o], expected[r][o], width, relative))
+          FAIL(describe(c, r, o, run.outputs[k][r][o], expected[r][o]));
+      }
+    }
+    // NAME_evaluate starts from a fresh state: the engine's value for the last row alone.
+    const fz::Engine engine = fz::compile(c.model);
+    fz::Workspace workspace(engine);
+    std::vector<double> fresh(engine.output_count());
+    fz::evaluate(engine, c.inputs.back(), workspace, fresh);
+    for (std::size_t o = 0; o < fresh.size(); ++o)
+      if (!agree(run.fresh[k][o], fresh[o], c.model.outputs[o].maximum - c.model.outputs[o].minimum,
+                 relative))
+        FAIL(c.label << ": NAME_evaluate (fresh state), output " << o << ": " << run.fresh[k][o] << " vs "
+                     << fresh[o]);
+  }
+  INFO(compared << " values compared, " << finite << " finite, " << identical << " bit-identical");
+  CHECK(finite > compared / 2);  // mostly numbers, not NaN = NaN
+  WARN("export c: " << compared << " outputs compared (" << finite << " finite), " << identical
+                    << " bit-identical to the engine");
+}
+
+// The generated code is built as users build it: gcc at -O2 (with SIMD-friendly loops), clang
+// at -O1; under the sanitizer build, with AddressSanitizer and UBSan on the C code too.
+void differential(const std::string& family) {
+  const auto compiler = find_c_compiler(family);
+  if (!compiler) {
+    WARN("SKIPPED: no " << family << " found (set FUZZYNAV_TEST_" << (family == "gcc" ? "GCC" : "CLANG")
+                        << "; scripts/install-deps installs it)");
+    return;
+  }
+  const std::vector<Case> cases = corpus(family == "gcc" ? 0 : 2);
+  CHECK(cases.size() > 10);
+  std::vector<std::string> flags{family == "gcc" ? "-O2" : "-O1"};
+#ifdef FUZZYNAV_TEST_SANITIZED
+  flags.insert(flags.end(), {"-fsanitize=address,undefined", "-fno-sanitize-recover=undefined"});
+#endif
+  const CRun run =
+      run_exported(cases, scratch(family), *compiler, flags, fuzzynav::export_c::Precision::Double);
+  check(cases, run, 1e-12);
+}
+
+}  // namespace
+
+TEST_CASE("export c: the corpus built with gcc agrees with the engine", "[export_c][differential]") {
+  differential("gcc");
+}
+
+TEST_CASE("export c: the corpus built with clang agrees with the engine", "[export_c][differential]") {
+  differential("clang");
+}
