@@ -204,6 +204,7 @@ CFiles generate(const fuzzy::EngineModel& model, const Options& options) {
   for (const std::string& note : evaluation.notes) c += " * " + comment_text(note) + "\n";
   c += " */\n";
   c += "#include \"" + name + ".h\"\n\n#include <math.h>\n\n";
+  c += evaluation.preamble;
   c += helpers.definitions(scalar);
   c += evaluation.definitions;
   c += "void " + name + "_init(" + name + "_state *state)\n{\n  int o;\n";

@@ -246,6 +246,12 @@ std::string Helpers::use(const std::string& name) {
   return local(name.substr(3));  // "fz_min" -> "PREFIX_min"
 }
 
+std::string Helpers::macro(const std::string& name) const {
+  std::string upper = prefix_;
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return upper + "_" + name;
+}
+
 std::string Helpers::definitions(const Scalar& scalar) const {
   // Dependencies first: a helper is written after everything it calls.
   std::vector<std::string> order;

@@ -47,6 +47,8 @@ class Helpers {
 
   // A file-scope name of the generated file: PREFIX_name.
   std::string local(const std::string& name) const { return prefix_ + "_" + name; }
+  // A macro name of the generated file: PREFIX (in upper case) _name.
+  std::string macro(const std::string& name) const;
 
  private:
   std::string prefix_;

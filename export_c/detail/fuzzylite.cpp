@@ -24,7 +24,8 @@ std::string input_variable(std::size_t i) { return "x" + std::to_string(i); }
 
 std::string indent_lines(const std::vector<std::string>& lines, const std::string& indent) {
   std::string text;
-  for (const std::string& line : lines) text += line.empty() ? "\n" : indent + line + "\n";
+  for (const std::string& line : lines)
+    text += line.empty() ? "\n" : (line[0] == '#' ? line : indent + line) + "\n";  // directives unindented
   return text;
 }
 
@@ -87,10 +88,95 @@ struct OutputPlan {
   std::size_t padded = 0;
 };
 
-// Block size of the Combined centroid's partial sums: 4 independent sums let the C compiler
-// use SIMD (it may not reorder one running sum); the tables are padded with zeros to a
-// multiple of 4, which adds nothing (aggregated value 0 at a padded sample).
-constexpr std::size_t kLanes = 4;
+// The Combined Centroid's sample tables are padded with zeros to a multiple of 8 (the SIMD
+// kernels' smallest step), which adds nothing: the aggregated value at a padded sample is 0.
+constexpr std::size_t kLanes = 8;
+
+// The Centroid of an output whose activations combine per term, as one C function: the
+// engine's clip-aggregate-sum kernel, with the compiler's SSE2 or AVX intrinsics where it
+// targets them (and NAME_PORTABLE undefined), plain C99 elsewhere. `product`: AlgebraicProduct
+// implication (degree * row) instead of Minimum.
+std::string centroid_kernel(const std::string& name, bool product, const Scalar& s, const Helpers& h) {
+  const std::string T = s.type(), L0 = s.literal(0.0);
+  const bool f = s.single;
+  const std::string sfx = f ? "_ps" : "_pd";
+  const auto clip = [&](const std::string& pre, const std::string& row, const std::string& d) {
+    return product ? pre + "mul" + sfx + "(" + d + ", " + row + ")" : pre + "min" + sfx + "(" + row + ", " + d + ")";
+  };
+  // The engine's kernel: blocks of 4 registers of samples, the activated terms' clipped rows
+  // folded into them by max, then the two sums; a tail of one register at a time.
+  const auto simd = [&](const std::string& V, const std::string& pre, int lanes) {
+    const std::string W = std::to_string(lanes), block = std::to_string(4 * lanes);
+    const std::string zero = pre + "setzero" + sfx + "()";
+    std::string t;
+    t += "  " + V + " n0 = " + zero + ", n1 = n0, n2 = n0, n3 = n0, d0 = n0, d1 = n0, d2 = n0, d3 = n0;\n";
+    t += "  " + T + " n[" + W + "], d[" + W + "];\n";
+    t += "  int c = 0, k, l;\n";
+    t += "  for (; c + " + block + " <= padded; c += " + block + ") {\n";
+    t += "    " + V + " v0 = " + zero + ", v1 = v0, v2 = v0, v3 = v0;\n";
+    t += "    for (k = 0; k < count; ++k) {\n";
+    t += "      const " + T + " *r = rows[k] + c;\n";
+    t += "      const " + V + " e = " + pre + "set1" + sfx + "(degrees[k]);\n";
+    for (int q = 0; q < 4; ++q) {
+      const std::string off = q == 0 ? "r" : "r + " + std::to_string(q * lanes), qs = std::to_string(q);
+      t += "      v" + qs + " = " + pre + "max" + sfx + "(" + clip(pre, pre + "loadu" + sfx + "(" + off + ")", "e") +
+           ", v" + qs + ");\n";
+    }
+    t += "    }\n";
+    for (int q = 0; q < 4; ++q) {
+      const std::string qs = std::to_string(q), off = q == 0 ? "x + c" : "x + c + " + std::to_string(q * lanes);
+      t += "    n" + qs + " = " + pre + "add" + sfx + "(n" + qs + ", " + pre + "mul" + sfx + "(v" + qs + ", " + pre +
+           "loadu" + sfx + "(" + off + ")));\n";
+      t += "    d" + qs + " = " + pre + "add" + sfx + "(d" + qs + ", v" + qs + ");\n";
+    }
+    t += "  }\n";
+    t += "  for (; c < padded; c += " + W + ") {\n";
+    t += "    " + V + " v0 = " + zero + ";\n";
+    t += "    for (k = 0; k < count; ++k)\n";
+    t += "      v0 = " + pre + "max" + sfx + "(" +
+         clip(pre, pre + "loadu" + sfx + "(rows[k] + c)", pre + "set1" + sfx + "(degrees[k])") + ", v0);\n";
+    t += "    n0 = " + pre + "add" + sfx + "(n0, " + pre + "mul" + sfx + "(v0, " + pre + "loadu" + sfx + "(x + c)));\n";
+    t += "    d0 = " + pre + "add" + sfx + "(d0, v0);\n";
+    t += "  }\n";
+    const auto sum = [&](const std::string& v) {
+      return pre + "add" + sfx + "(" + pre + "add" + sfx + "(" + v + "0, " + v + "1), " + pre + "add" + sfx + "(" + v +
+             "2, " + v + "3))";
+    };
+    t += "  " + pre + "storeu" + sfx + "(n, " + sum("n") + ");\n";
+    t += "  " + pre + "storeu" + sfx + "(d, " + sum("d") + ");\n";
+    t += "  for (l = 1; l < " + W + "; ++l) {\n    n[0] += n[l];\n    d[0] += d[l];\n  }\n";
+    t += "  return n[0] / d[0];\n";
+    return t;
+  };
+  // The SSE2 version (every x86-64 compiler), an AVX version where the compiler targets AVX or
+  // (GCC, Clang) can build one function for it, and a dispatcher.
+  const std::string args = "(const " + T + " *const *rows, const " + T + " *degrees, int count, int padded, const " + T +
+                           " *x)";
+  const std::string sse2 = name + "_sse2", avx = name + "_avx";
+  std::string t = "/* The Centroid of an output whose activations combine per term (Maximum aggregation of\n";
+  t += std::string(" * ") + (product ? "AlgebraicProduct" : "Minimum") + " implications): y = max(0, max_k " +
+       (product ? "degrees[k] * rows[k][i]" : "min(rows[k][i], degrees[k])") + ") at each sample,\n";
+  t += " * sum(y x) / sum(y) over `padded` samples (a multiple of 8; the padding adds 0), in SIMD\n";
+  t += " * partial sums. Without SSE2 the evaluate function has its own plain loop instead. */\n";
+  t += "#if defined(" + h.macro("SSE2") + ")\n";
+  t += "#if !defined(" + h.macro("AVX") + ")\n";
+  t += "static " + T + " " + sse2 + args + "\n{\n" + simd(f ? "__m128" : "__m128d", "_mm_", f ? 4 : 2) + "}\n#endif\n\n";
+  t += "#if defined(" + h.macro("AVX") + ") || defined(" + h.macro("AVX_AT_RUN_TIME") + ")\n";
+  t += "#if defined(" + h.macro("AVX_AT_RUN_TIME") + ")\n__attribute__((target(\"avx\")))\n#endif\n";
+  t += "static " + T + " " + avx + args + "\n{\n" + simd(f ? "__m256" : "__m256d", "_mm256_", f ? 8 : 4) + "}\n";
+  t += "#endif\n\n";
+  t += "static " + T + " " + name + args + "\n{\n";
+  t += "#if defined(" + h.macro("AVX") + ")\n";
+  t += "  return " + avx + "(rows, degrees, count, padded, x);\n";
+  t += "#elif defined(" + h.macro("AVX_AT_RUN_TIME") + ")\n";
+  t += "  /* The CPU's features, not the model: AVX where this CPU has it. */\n";
+  t += "  return __builtin_cpu_supports(\"avx\") ? " + avx + "(rows, degrees, count, padded, x)\n";
+  t += "                                       : " + sse2 + "(rows, degrees, count, padded, x);\n";
+  t += "#else\n";
+  t += "  return " + sse2 + "(rows, degrees, count, padded, x);\n";
+  t += "#endif\n}\n#endif\n";
+  return t;
+}
 
 class Writer {
  public:
@@ -107,6 +193,18 @@ class Writer {
     for (std::size_t o = 0; o < m_.outputs.size(); ++o) write_output(o);
 
     Evaluation e;
+    if (!kernels_.empty()) {
+      const std::string portable = h_.macro("PORTABLE");
+      e.preamble = "/* SIMD for the Centroid kernel where the compiler targets SSE2 or AVX (define " + portable +
+                   " for\n * plain C everywhere). */\n";
+      e.preamble += "#if !defined(" + portable +
+                    ") && (defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2))\n";
+      e.preamble += "#define " + h_.macro("SSE2") + " 1\n#include <emmintrin.h>\n";
+      e.preamble += "#if defined(__AVX__)\n#define " + h_.macro("AVX") + " 1\n#include <immintrin.h>\n";
+      e.preamble += "#elif defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))\n";
+      e.preamble += "#define " + h_.macro("AVX_AT_RUN_TIME") + " 1  /* an AVX kernel, used where the CPU has AVX */\n";
+      e.preamble += "#include <immintrin.h>\n#endif\n#endif\n\n";
+    }
     e.definitions = definitions_;
     e.body = input_statements(m_, input_used_, s_, h_);
     if (!values_.empty()) {
@@ -115,17 +213,22 @@ class Writer {
           "/* Membership degrees the rules read (hedges applied where a proposition has them). */");
       e.body.insert(e.body.end(), values_.begin(), values_.end());
     }
+    if (uses_nan_free_) {
+      // Without a NaN degree (the common case), fuzzylite's NaN-ignoring min and max are the
+      // plain ones: rules of Minimum `and`s and Maximum `or`s then take the faster form.
+      std::string test;
+      for (const std::string& name : value_names_) test += (test.empty() ? "" : " || ") + name + " != " + name;
+      e.body.push_back("const int nan_free = " + (test.empty() ? std::string("1") : "!(" + test + ")") + ";");
+    }
     if (!accumulators_.empty()) {
       e.body.push_back("");
       e.body.push_back("/* What the rules activate, per output. */");
       e.body.insert(e.body.end(), accumulators_.begin(), accumulators_.end());
     }
-    if (uses_d_ && uses_t_)
-      e.body.push_back(s_.type() + " d, t;  /* a rule's degree; the running degree of its consequents */");
-    else if (uses_d_)
-      e.body.push_back(s_.type() + " d;  /* a rule's degree */");
-    else if (uses_t_)
-      e.body.push_back(s_.type() + " t;  /* the running degree of a rule's consequents */");
+    if (uses_d_) e.body.push_back(s_.type() + " d;  /* a rule's degree */");
+    if (uses_t_) e.body.push_back(s_.type() + " t;  /* the running degree of its consequents */");
+    if (uses_v_) e.body.push_back(s_.type() + " v;  /* what one consequent activates */");
+    if (uses_f_) e.body.push_back("int f;  /* whether the rule fired */");
     e.body.insert(e.body.end(), blocks_.begin(), blocks_.end());
     e.body.push_back("");
     e.body.insert(e.body.end(), outputs_.begin(), outputs_.end());
@@ -181,6 +284,7 @@ class Writer {
     else
       value = input_mf(i, t) + "(" + input(i) + ")";
     const std::string name = "m" + std::to_string(slots_.size());
+    value_names_.push_back(name);
     values_.push_back("const " + T() + " " + name + " = " + value + ";  /* " +
                       comment_text(m_.inputs[i].name) + " is " + comment_text(m_.inputs[i].terms[t].name) +
                       " */");
@@ -211,31 +315,86 @@ class Writer {
     const auto key = std::make_pair(base, p.hedges);
     if (auto it = hedged_.find(key); it != hedged_.end()) return it->second;
     const std::string name = "h" + std::to_string(hedged_.size());
+    value_names_.push_back(name);
     values_.push_back("const " + T() + " " + name + " = " + apply_hedges(p.hedges, base) + ";");
     ++stack_;
     hedged_.emplace(key, name);
     return name;
   }
 
-  // The antecedent as one expression: the postfix program turned back into a tree, each
-  // operator the block's norm, in the same nesting (so the same rounding) as the engine.
-  std::string antecedent(const Rule& rule, const RuleBlock& block) {
-    std::vector<std::string> stack;
+  // A rule's degree as C: the postfix program turned back into a tree, each operator the block's
+  // norm, in the same nesting (so the same rounding) as the engine. A deep tree is split into
+  // temporaries (compilers limit nesting: clang to 256 brackets). `fast`, when not empty, is the
+  // same tree with plain min/max for when no membership degree is NaN (every operator of the
+  // rule is a Minimum `and` or a Maximum `or`, which then never see a NaN).
+  struct Degree {
+    std::vector<std::string> temporaries;
+    std::string exact, fast;
+  };
+
+  Degree antecedent(const Rule& rule, const RuleBlock& block) {
+    constexpr int kMaxDepth = 24;
+    struct Operand {
+      std::string exact, fast;
+      int depth = 0;
+    };
+    Degree result;
+    std::vector<Operand> stack;
+    const TNorm conjunction = block.conjunction.value_or(TNorm::Minimum);
+    const SNorm disjunction = block.disjunction.value_or(SNorm::Maximum);
+    bool plain = true;  // only Minimum `and`s and Maximum `or`s
+    bool operators = false;
     for (const AntecedentNode& node : rule.antecedent) {
       if (node.kind == AntecedentNode::Kind::Proposition) {
-        stack.push_back(proposition(rule.propositions[static_cast<std::size_t>(node.proposition)]));
+        const std::string value = proposition(rule.propositions[static_cast<std::size_t>(node.proposition)]);
+        stack.push_back({value, value, 0});
         continue;
       }
-      const std::string b = stack.back();
+      const Operand b = stack.back();
       stack.pop_back();
-      const std::string a = stack.back();
+      const Operand a = stack.back();
       stack.pop_back();
-      stack.push_back(node.kind == AntecedentNode::Kind::And
-                          ? call(h_, tnorm_helper(block.conjunction.value_or(TNorm::Minimum)), a, b)
-                          : call(h_, snorm_helper(block.disjunction.value_or(SNorm::Maximum)), a, b));
+      const bool is_and = node.kind == AntecedentNode::Kind::And;
+      operators = true;
+      plain = plain && (is_and ? conjunction == TNorm::Minimum : disjunction == SNorm::Maximum);
+      Operand c;
+      c.exact = is_and ? call(h_, tnorm_helper(conjunction), a.exact, b.exact)
+                       : call(h_, snorm_helper(disjunction), a.exact, b.exact);
+      c.fast = "(" + a.fast + (is_and ? " < " : " > ") + b.fast + " ? " + a.fast + " : " + b.fast + ")";
+      c.depth = std::max(a.depth, b.depth) + 1;
+      if (c.depth > kMaxDepth) {
+        const std::string name = "e" + std::to_string(result.temporaries.size());
+        result.temporaries.push_back("const " + T() + " " + name + " = " + c.exact + ";");
+        c = {name, name, 0};
+        plain = false;  // (no fast form for split trees)
+      }
+      stack.push_back(c);
     }
-    const std::string degree = stack.back();
-    return rule.weight == 1.0 ? degree : L(rule.weight) + " * " + degree;  // 1 * v == v exactly
+    const auto weighted = [&](const std::string& degree) {
+      return rule.weight == 1.0 ? degree : L(rule.weight) + " * " + degree;  // 1 * v == v exactly
+    };
+    result.exact = weighted(stack.back().exact);
+    // The fast form duplicates operands (a < b ? a : b): only for small trees.
+    if (plain && operators && stack.back().depth <= 6) {
+      result.fast = weighted(stack.back().fast);
+      uses_nan_free_ = true;
+    }
+    return result;
+  }
+
+  // `target = degree;` (a block with the temporaries if there are any).
+  void assign(std::vector<std::string>& out, const std::string& indent, const std::string& target,
+              const Degree& degree) {
+    if (!degree.temporaries.empty()) {
+      out.push_back(indent + "{");
+      for (const std::string& t : degree.temporaries) out.push_back(indent + "  " + t);
+      out.push_back(indent + "  " + target + " = " + degree.exact + ";");
+      out.push_back(indent + "}");
+    } else if (!degree.fast.empty()) {
+      out.push_back(indent + target + " = nan_free ? " + degree.fast + " : " + degree.exact + ";");
+    } else {
+      out.push_back(indent + target + " = " + degree.exact + ";");
+    }
   }
 
   static std::string term_description(const TermShape& shape);
@@ -500,6 +659,71 @@ class Writer {
     }
   }
 
+  // Whether the rule's triggering can be written without a branch: every consequent goes to an
+  // output whose activation is a flag and a running maximum or a per-consequent slot (the
+  // common case), so `fired ? degree : 0` and flags replace the `if`: a rule's firing depends on
+  // the inputs, and a mispredicted branch per rule costs more than the few extra operations.
+  bool branchless(const Rule& rule) const {
+    for (const Proposition& p : rule.consequents) {
+      const auto o = static_cast<std::size_t>(p.variable);
+      if (!m_.outputs[o].enabled) continue;
+      const OutputPlan& plan = plans_[o];
+      const bool flat = plan.kind == OutputKind::Combined || plan.kind == OutputKind::NoRange ||
+                        (plan.kind == OutputKind::General && !plan.dynamic_order);
+      if (!flat) return false;
+    }
+    return true;
+  }
+
+  // trigger() without a branch: `f` tells whether the rule fired (degree in `d`).
+  void trigger_branchless(std::vector<std::string>& lines, std::size_t b, std::size_t global_rule,
+                          const Rule& rule) {
+    bool any_enabled = false;
+    for (const Proposition& p : rule.consequents)
+      any_enabled = any_enabled || m_.outputs[static_cast<std::size_t>(p.variable)].enabled;
+    if (!any_enabled) return;
+    bool needs_t = false;  // some consequent reads the running degree (not only a flag)
+    for (const Proposition& p : rule.consequents) {
+      const auto o = static_cast<std::size_t>(p.variable);
+      needs_t = needs_t || (m_.outputs[o].enabled && plans_[o].kind != OutputKind::NoRange);
+    }
+    uses_f_ = true;
+    lines.push_back("f = " + fires("d") + ";");
+    if (needs_t) {
+      uses_t_ = true;
+      lines.push_back("t = d;");
+    }
+    bool hedged = false;  // whether t may be NaN (a hedge of a fired degree can make it so)
+    for (std::size_t c = 0; c < rule.consequents.size(); ++c) {
+      const Proposition& p = rule.consequents[c];
+      const auto o = static_cast<std::size_t>(p.variable);
+      if (!m_.outputs[o].enabled) continue;
+      if (!p.hedges.empty() && needs_t) {
+        lines.push_back("t = " + apply_hedges(p.hedges, "t") + ";");
+        hedged = true;
+      }
+      const OutputPlan& plan = plans_[o];
+      const std::string a = "a" + std::to_string(o);
+      for (std::size_t s = 0; s < plan.slots.size(); ++s) {
+        if (!(plan.slots[s].block == b && plan.slots[s].rule == global_rule && plan.slots[s].consequent == c))
+          continue;
+        lines.push_back(a + " |= f;");
+        if (plan.kind == OutputKind::Combined) {
+          uses_v_ = true;
+          const std::string cv = combined_var(o, plan.slots[s].term);
+          lines.push_back("v = f ? t : " + L(0.0) + ";");
+          // A NaN degree: Minimum ignores it (the term unclipped, as at degree +inf); a product
+          // with it is NaN, which the Maximum aggregation ignores (the comparison below fails).
+          if (hedged && plan.combined == TNorm::Minimum) lines.push_back("v = v != v ? INFINITY : v;");
+          lines.push_back(cv + " = " + cv + " < v ? v : " + cv + ";");
+        } else if (plan.kind == OutputKind::General) {
+          if (m_.outputs[o].aggregation) lines.push_back(slot_var("f", o, s) + " = f;");
+          lines.push_back("if (f) " + slot_var("g", o, s) + " = t;");
+        }
+      }
+    }
+  }
+
   static std::string rule_comment(const Rule& rule, std::size_t index) {
     return "/* rule " + std::to_string(index + 1) + ": " +
            comment_text(rule.text.empty() ? "(no text)" : rule.text) + (rule.enabled ? "" : " (disabled)") +
@@ -530,8 +754,12 @@ class Writer {
           const Rule& rule = block.rules[r];
           if (!rule.enabled) continue;  // its degree is never used
           out.push_back(rule_comment(rule, r));
-          out.push_back("d = " + antecedent(rule, block) + ";");
+          assign(out, "", "d", antecedent(rule, block));
           uses_d_ = true;
+          if (branchless(rule)) {
+            trigger_branchless(out, b, first_rule + r, rule);
+            continue;
+          }
           out.push_back("if (" + fires("d") + ") {");
           trigger(out, "  ", b, first_rule + r, rule, "d");
           out.push_back("}");
@@ -548,7 +776,7 @@ class Writer {
           const std::size_t r = forward ? k : n - 1 - k;
           const Rule& rule = block.rules[r];
           out.push_back("  " + rule_comment(rule, r));
-          out.push_back("  d = " + antecedent(rule, block) + ";");
+          assign(out, "  ", "d", antecedent(rule, block));
           uses_d_ = true;
           out.push_back("  if (activated < " + std::to_string(activation.number_of_rules) + " && " +
                         fires("d") + " && " + call(h_, "fz_ge", "d", L(activation.threshold)) + ") {");
@@ -571,7 +799,7 @@ class Writer {
         stack_ += 2 * n;
         for (std::size_t r = 0; r < n; ++r) {
           out.push_back("  " + rule_comment(block.rules[r], r));
-          out.push_back("  degree[" + std::to_string(r) + "] = " + antecedent(block.rules[r], block) + ";");
+          assign(out, "  ", "degree[" + std::to_string(r) + "]", antecedent(block.rules[r], block));
           out.push_back("  if (" + fires("degree[" + std::to_string(r) + "]") + ") {");
           out.push_back("    heap[size++] = " + std::to_string(r) + ";");
           out.push_back("    " + h_.use("fz_heap_push") + "(heap, size, degree, " + highest + ");");
@@ -604,7 +832,7 @@ class Writer {
         stack_ += n + 1;
         for (std::size_t r = 0; r < n; ++r) {
           out.push_back("  " + rule_comment(block.rules[r], r));
-          out.push_back("  degree[" + std::to_string(r) + "] = " + antecedent(block.rules[r], block) + ";");
+          assign(out, "  ", "degree[" + std::to_string(r) + "]", antecedent(block.rules[r], block));
           out.push_back("  sum += degree[" + std::to_string(r) + "];");
         }
         for (std::size_t r = 0; r < n; ++r) {
@@ -626,7 +854,7 @@ class Writer {
           const Rule& rule = block.rules[r];
           if (!rule.enabled) continue;
           out.push_back(rule_comment(rule, r));
-          out.push_back("d = " + antecedent(rule, block) + ";");
+          assign(out, "", "d", antecedent(rule, block));
           uses_d_ = true;
           out.push_back("if (" + passes + " && " + fires("d") + ") {");
           trigger(out, "  ", b, first_rule + r, rule, "d");
@@ -797,22 +1025,41 @@ class Writer {
     switch (out.defuzzifier->kind) {
       case DefuzzifierKind::Centroid: {
         if (plan.kind == OutputKind::Combined) {
-          const std::string lanes = std::to_string(kLanes);
-          L_.push_back("  " + T() + " num[" + lanes + "] = {" + L(0.0) + "}, den[" + lanes + "] = {" +
-                       L(0.0) + "};");
+          // With SSE2: the activated terms' rows and degrees (a term at 0 adds nothing), for the
+          // kernel. Without: every term at every sample, unrolled, in 4 partial sums.
+          const bool product = plan.combined == TNorm::AlgebraicProduct;
+          const std::string kernel = h_.local(product ? "centroid_product" : "centroid_min");
+          if (!kernels_.count(kernel)) {
+            kernels_.insert(kernel);
+            definitions_ += centroid_kernel(kernel, product, s_, h_) + "\n";
+          }
+          const std::string n = std::to_string(plan.terms.size());
+          L_.push_back("#if defined(" + h_.macro("SSE2") + ")");
+          L_.push_back("  const " + T() + " *rows[" + n + "];");
+          L_.push_back("  " + T() + " degrees[" + n + "];");
+          L_.push_back("  int count = 0;");
+          for (std::int32_t t : plan.terms) {
+            const std::string c = combined_var(o, t);
+            L_.push_back("  if (" + c + " > " + L(0.0) + ") {");
+            L_.push_back("    rows[count] = " + row(o, t, false) + ";");
+            L_.push_back("    degrees[count++] = " + c + ";");
+            L_.push_back("  }");
+          }
+          L_.push_back("  value = " + kernel + "(rows, degrees, count, " + std::to_string(plan.padded) + ", " + x + ");");
+          L_.push_back("#else");
+          L_.push_back("  " + T() + " num[4] = {" + L(0.0) + "}, den[4] = {" + L(0.0) + "};");
           L_.push_back("  int i, j;");
-          L_.push_back("  " + locals);
-          L_.push_back("  for (i = 0; i < " + std::to_string(plan.padded) + "; i += " + lanes + ") {");
-          L_.push_back("    for (j = 0; j < " + lanes + "; ++j) {");
+          L_.push_back("  " + T() + " y, v;");
+          L_.push_back("  for (i = 0; i < " + std::to_string(plan.padded) + "; i += 4) {");
+          L_.push_back("    for (j = 0; j < 4; ++j) {");
           append(L_, aggregate(o, "i + j", false), "      ");
           L_.push_back("      num[j] += y * " + x + "[i + j];");
           L_.push_back("      den[j] += y;");
           L_.push_back("    }");
           L_.push_back("  }");
-          L_.push_back("  (void)v;");
-          L_.push_back(
-              "  value = ((num[0] + num[1]) + (num[2] + num[3])) / ((den[0] + den[1]) + (den[2] + den[3]));");
-          stack_ += 2 * kLanes;
+          L_.push_back("  value = ((num[0] + num[1]) + (num[2] + num[3])) / ((den[0] + den[1]) + (den[2] + den[3]));");
+          L_.push_back("#endif");
+          stack_ += 2 * plan.terms.size() + 8;
         } else {
           L_.push_back("  " + T() + " num = " + L(0.0) + ", den = " + L(0.0) + ";");
           L_.push_back("  int i;");
@@ -956,7 +1203,7 @@ class Writer {
           std::vector<std::string> lines;
           lines.swap(outputs_);
           outputs_.swap(saved);
-          for (const std::string& line : lines) outputs_.push_back("  " + line);
+          for (const std::string& line : lines) outputs_.push_back(line[0] == '#' ? line : "  " + line);
         }
         L_.push_back("  } else {");
         L_.push_back("    value = " + fallback + ";");
@@ -982,7 +1229,10 @@ class Writer {
   std::map<std::pair<std::string, std::vector<Hedge>>, std::string> hedged_;
   std::map<std::tuple<std::size_t, std::int32_t, bool>, std::string> rows_;
   std::vector<OutputPlan> plans_;
-  bool uses_d_ = false, uses_t_ = false, uses_state_ = false;
+  std::set<std::string> kernels_;
+  bool uses_d_ = false, uses_t_ = false, uses_v_ = false, uses_f_ = false, uses_state_ = false;
+  bool uses_nan_free_ = false;
+  std::vector<std::string> value_names_;  // every membership and hedged value (m<k>, h<k>)
   std::size_t stack_ = 0;
 };
 
