@@ -26,7 +26,16 @@ struct CoverageCheckOptions {
   std::size_t box_budget = 300'000;
   std::optional<std::string> mirror_spec;  // --mirror; overrides the rulebase's properties.mirror
   std::size_t max_boxes = 10;              // boxes listed per kind (0: all)
+  // --time-limit: seconds the analysis of one file may take; then it ends with a partial,
+  // marked result (0: no limit).
+  double time_limit_s = 120.0;
 };
+
+// The largest --samples and --budget (docs/reliability.md): the sampled part takes about a
+// microsecond per sample and rule; the exact part holds its search tree in memory (a few
+// hundred bytes per evaluation, within fuzzy::kDefaultCoverageMemoryBytes).
+inline constexpr std::size_t kMaxCoverageSamples = 100'000'000;
+inline constexpr std::size_t kMaxCoverageBudget = 10'000'000;
 
 struct CoverageCheck {
   std::vector<dsl::Diagnostic> diagnostics;  // one warning per finding; an error if the check could not run
@@ -43,11 +52,12 @@ std::optional<fuzzy::MirrorMap> mirror_from_properties(const fuzzy::EngineModel&
 // "course -> -course, proximityRgt <-> proximityLft, yawrate -> -yawrate" (identities left out).
 std::string describe_mirror(const fuzzy::EngineModel& model, const fuzzy::MirrorMap& mirror);
 
-// Runs the analysis on `model`, read from `file` (whose text points warnings at rule lines). A
+// Runs the analysis on `model`, read from `file` whose text is `source` (it points warnings at
+// rule lines). A
 // malformed properties.mirror or a model the analysis cannot take gives an error diagnostic and
 // no report; a bad --mirror spec throws UsageError (exit status 2).
 CoverageCheck check_coverage(const fuzzy::EngineModel& model, const std::string& file,
-                             const CoverageCheckOptions& options);
+                             std::string_view source, const CoverageCheckOptions& options);
 
 // The report as a JSON object (the `coverage` field of `validate --json`).
 nlohmann::json coverage_json(const fuzzy::EngineModel& model, const fuzzy::CoverageReport& report,

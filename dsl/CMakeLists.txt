@@ -7,6 +7,9 @@ fuzzynav_add_module(dsl
     rulebase.cpp
     detail/compile.cpp
     detail/error_handler.cpp
+    detail/fcl.cpp
+    detail/fcl_reader.cpp
+    detail/fcl_writer.cpp
     detail/fis.cpp
     detail/fis_mapping.cpp
     detail/fis_reader.cpp
@@ -14,6 +17,8 @@ fuzzynav_add_module(dsl
     detail/fll.cpp
     detail/fll_reader.cpp
     detail/fll_writer.cpp
+    detail/formula.cpp
+    detail/formula_compile.cpp
     detail/json_reader.cpp
     detail/json_writer.cpp
     detail/membership.cpp

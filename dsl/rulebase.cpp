@@ -8,6 +8,7 @@
 #include <iterator>
 #include <system_error>
 
+#include "common/text_file.hpp"
 #include "dsl/detail/compile.hpp"
 #include "dsl/detail/fll_reader.hpp"
 #include "dsl/detail/json_reader.hpp"
@@ -24,6 +25,7 @@ std::optional<Format> format_from_extension(const std::filesystem::path& path) {
   if (extension == ".fll") return Format::Fll;
   if (extension == ".json") return Format::Json;
   if (extension == ".fis") return Format::Fis;
+  if (extension == ".fcl") return Format::Fcl;
   return std::nullopt;
 }
 
@@ -35,6 +37,8 @@ std::string_view extension_of(Format format) {
       return ".json";
     case Format::Fis:
       return ".fis";
+    case Format::Fcl:
+      return ".fcl";
   }
   return "";
 }
@@ -47,6 +51,8 @@ std::string_view name_of(Format format) {
       return "JSON";
     case Format::Fis:
       return "FIS";
+    case Format::Fcl:
+      return "FCL";
   }
   return "";
 }
@@ -91,7 +97,7 @@ LoadResult failure(std::string file, std::string message) {
   Diagnostic d;
   d.file = std::move(file);
   d.message = std::move(message);
-  return {std::nullopt, {std::move(d)}};
+  return {std::nullopt, {std::move(d)}, {}};
 }
 }  // namespace
 
@@ -99,29 +105,16 @@ LoadResult load_rulebase(const std::filesystem::path& path) {
   const auto format = format_from_extension(path);
   if (!format)
     return failure(path.string(), "unknown rulebase format '" + path.extension().string() +
-                                      "' (expected a .fll, .json or .fis file)");
+                                      "' (expected a .fll, .json, .fis or .fcl file)");
   return load_rulebase(path, *format);
 }
 
 LoadResult load_rulebase(const std::filesystem::path& path, Format format) {
-  const std::string file = path.string();
-  std::error_code error;
-  const auto status = std::filesystem::status(path, error);
-  if (error || !std::filesystem::exists(status)) return failure(file, "no such file");
-  if (std::filesystem::is_directory(status)) return failure(file, "is a directory, not a rulebase file");
-  const auto size = std::filesystem::file_size(path, error);
-  if (!error && size > kMaxFileBytes)
-    return failure(file, "file is " + std::to_string(size) + " bytes, more than the limit of " +
-                             std::to_string(kMaxFileBytes) + " for a rulebase");
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) return failure(file, std::string("cannot read: ") + std::strerror(errno));
-  std::string text;
-  // Read at most one byte past the limit (a FIFO or a growing file has no trustworthy size).
-  text.resize(kMaxFileBytes + 1);
-  stream.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (stream.bad()) return failure(file, std::string("cannot read: ") + std::strerror(errno));
-  text.resize(static_cast<std::size_t>(stream.gcount()));
-  return parse_rulebase(text, format, file);
+  common::TextFile read = common::read_text_file(path, kMaxFileBytes, "rulebase");
+  if (!read.ok()) return {std::nullopt, {std::move(*read.error)}, {}};
+  LoadResult result = parse_rulebase(read.text, format, path.string());
+  result.text = std::move(read.text);
+  return result;
 }
 
 LoadResult parse_rulebase(std::string_view text, Format format, std::string_view file_name) {
@@ -162,6 +155,9 @@ LoadResult parse_rulebase(std::string_view text, Format format, std::string_view
       case Format::Fis:
         result.model = detail::read_fis(source, diagnostics);
         break;
+      case Format::Fcl:
+        result.model = detail::read_fcl(source, diagnostics);
+        break;
     }
   }
   if (result.model && !diagnostics.has_errors()) check_limits(*result.model, diagnostics);
@@ -178,6 +174,8 @@ WriteResult write_rulebase(const fuzzy::EngineModel& model, Format format) {
       return detail::write_json(model);
     case Format::Fis:
       return detail::write_fis(model);
+    case Format::Fcl:
+      return detail::write_fcl(model);
   }
   return {};
 }

@@ -65,6 +65,8 @@ fuzzynav_fuzz_target(json_rulebase SOURCES fuzz_json_rulebase.cpp DICT dict/json
   SEEDS rulebases/*.json fuzz/seeds/json_rulebase/* tests/dsl/data/errors/*.json tests/dsl/data/valid/*.json)
 fuzzynav_fuzz_target(fis SOURCES fuzz_fis.cpp DICT dict/fis.dict MAX_LEN 16384
   SEEDS fuzz/seeds/fis/* tests/dsl/data/fis/*.fis tests/dsl/data/errors/*.fis)
+fuzzynav_fuzz_target(fcl SOURCES fuzz_fcl.cpp DICT dict/fcl.dict MAX_LEN 16384
+  SEEDS fuzz/seeds/fcl/* tests/dsl/data/fcl/*.fcl tests/dsl/data/errors/*.fcl tests/corpus/fcl/*.fcl)
 fuzzynav_fuzz_target(scenario SOURCES fuzz_scenario.cpp DICT dict/scenario.dict MAX_LEN 16384
   LIBS fuzzynav::sim
   SEEDS scenarios/*.json tests/sim/data/*.json)
@@ -72,12 +74,15 @@ fuzzynav_fuzz_target(vehicle SOURCES fuzz_vehicle.cpp DICT dict/vehicle.dict MAX
   LIBS fuzzynav::vehicle
   SEEDS scenarios/vehicles/*.json tests/vehicle/data/*.json)
 fuzzynav_fuzz_target(eval_csv DICT dict/eval_csv.dict MAX_LEN 4096
-  SOURCES fuzz_eval_csv.cpp ${PROJECT_SOURCE_DIR}/apps/command.cpp ${PROJECT_SOURCE_DIR}/apps/cli_options.cpp ${PROJECT_SOURCE_DIR}/apps/rulebase_loader.cpp
-  LIBS CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::FUZZYLITE fuzzynav::sim
+  SOURCES fuzz_eval_csv.cpp ${PROJECT_SOURCE_DIR}/apps/command.cpp ${PROJECT_SOURCE_DIR}/apps/cli_options.cpp
+  LIBS CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::FUZZYLITE fuzzynav::experiment
   SEEDS fuzz/seeds/eval_csv/* rulebases/*.csv)
 fuzzynav_fuzz_target(suite SOURCES fuzz_suite.cpp DICT dict/suite.dict MAX_LEN 16384
   LIBS fuzzynav::sim
   SEEDS scenarios/suites/*.json)
+fuzzynav_fuzz_target(navigator SOURCES fuzz_navigator.cpp DICT dict/navigator.dict MAX_LEN 16384
+  LIBS fuzzynav::nav fuzzynav::dsl
+  SEEDS scenarios/navigators/*.json tests/nav/data/errors/*.json)
 
 if(FUZZYNAV_FUZZ)
   set(fuzz_executables "")

@@ -2,6 +2,7 @@
 // model gets the same checks and warnings as FLL and JSON. The membership functions and
 // methods map onto fuzzylite's names (docs/rulebase-fis.md); the model keeps MATLAB/Octave
 // evaluation semantics (Semantics::Matlab), which the engine implements.
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -26,7 +27,9 @@ struct SectionData {
   Where where;
   std::string name;
   std::map<std::string, Entry> keys;
-  std::map<long long, Entry> memberships;  // MF1, MF2, ... by number
+  // The MF lines in file order (MATLAB and Octave read them in order; rule indices count them),
+  // with the number each one's key says.
+  std::vector<std::pair<long long, Entry>> memberships;
 };
 
 class FisReader {
@@ -87,9 +90,11 @@ class FisReader {
     if (!imp_method.missing) block.implication = method(imp_method, "ImpMethod", true);
     if (inputs && outputs) rule_lines(*inputs, *outputs, block, spec);
     if (rules && rules_seen_ != *rules)
-      d_.error(at(*find(*system_, "NumRules")->line), "NumRules=" + std::to_string(*rules) +
-                                                          " but [Rules] has " + std::to_string(rules_seen_) +
-                                                          " rule" + (rules_seen_ == 1 ? "" : "s"));
+      d_.warning(at(*find(*system_, "NumRules")->line),
+                 "NumRules=" + std::to_string(*rules) + " but [Rules] has " + std::to_string(rules_seen_) +
+                     " rule" + (rules_seen_ == 1 ? "" : "s") + ": all " + std::to_string(rules_seen_) +
+                     " are read, as MATLAB reads the [Rules] section (Octave's readfis would read " +
+                     std::to_string(std::min(*rules, rules_seen_)) + ")");
     spec.sections.emplace_back(std::move(block));
     spec.variables_reported = !inputs || !outputs;
     return spec;
@@ -148,8 +153,7 @@ class FisReader {
         if (key.size() > 2 && key.compare(0, 2, "MF") == 0 && current != Kind::System) {
           const auto number = parse_integer(key.substr(2));
           if (number && *number >= 1) {
-            if (!section->memberships.emplace(*number, Entry{&key_value->value, key_value}).second)
-              d_.error(at(*key_value), "duplicate " + key + " in [" + section->name + "]");
+            section->memberships.emplace_back(*number, Entry{&key_value->value, key_value});
             continue;
           }
         }
@@ -237,14 +241,128 @@ class FisReader {
     }
     const auto* raw = boost::get<fis_ast::Raw>(&located->value->get());
     const auto n = raw ? parse_integer(raw->text) : std::nullopt;
-    if (!n || *n < 0 || *n > 100000) {
+    if (!n || *n < 0) {
       d_.error(at(*located->line), key + " must be a whole number (e.g. " + key + "=2)");
+      return std::nullopt;
+    }
+    // A count beyond every limit of the format (docs/reliability.md: 1000 variables, 1000
+    // terms each, 100000 rules) is refused as too large, not as "not a whole number".
+    constexpr long long kMaxCount = 100000;
+    if (*n > kMaxCount) {
+      d_.error(at(*located->line), key + "=" + std::to_string(*n) + " is more than the limit of " +
+                                       std::to_string(kMaxCount) + " (docs/reliability.md)");
       return std::nullopt;
     }
     return n;
   }
 
-  LocatedText number(const fis_ast::Token& token) const { return {token.text, at(token)}; }
+  // A number of a .fis array. MATLAB's readfis evaluates the text (str2num), so files hold
+  // expressions such as -pi/4: those (numbers, pi, + - * / ^, parentheses) are evaluated;
+  // anything else is left for the compile pass to report.
+  LocatedText number(const fis_ast::Token& token) const {
+    if (parse_number(token.text).error == NumberError::None) return {token.text, at(token)};
+    if (const auto value = MatlabExpression(token.text).evaluate()) return {format_number(*value), at(token)};
+    return {token.text, at(token)};
+  }
+
+  class MatlabExpression {
+   public:
+    explicit MatlabExpression(std::string_view text) : text_(text) {}
+    std::optional<double> evaluate() {
+      const auto value = sum();
+      skip();
+      if (!value || at_ != text_.size() || !std::isfinite(*value)) return std::nullopt;
+      return value;
+    }
+
+   private:
+    void skip() {
+      while (at_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[at_]))) ++at_;
+    }
+    bool accept(char c) {
+      skip();
+      if (at_ < text_.size() && text_[at_] == c) {
+        ++at_;
+        return true;
+      }
+      return false;
+    }
+    std::optional<double> sum() {
+      auto value = product();
+      while (value) {
+        if (accept('+')) {
+          const auto rhs = product();
+          value = rhs ? std::optional<double>(*value + *rhs) : std::nullopt;
+        } else if (accept('-')) {
+          const auto rhs = product();
+          value = rhs ? std::optional<double>(*value - *rhs) : std::nullopt;
+        } else {
+          break;
+        }
+      }
+      return value;
+    }
+    std::optional<double> product() {
+      auto value = unary();
+      while (value) {
+        if (accept('*')) {
+          const auto rhs = unary();
+          value = rhs ? std::optional<double>(*value * *rhs) : std::nullopt;
+        } else if (accept('/')) {
+          const auto rhs = unary();
+          value = rhs ? std::optional<double>(*value / *rhs) : std::nullopt;
+        } else {
+          break;
+        }
+      }
+      return value;
+    }
+    std::optional<double> unary() {
+      if (++depth_ > 64) return std::nullopt;
+      std::optional<double> value;
+      if (accept('-')) {
+        value = unary();
+        if (value) value = -*value;
+      } else if (accept('+')) {
+        value = unary();
+      } else {
+        value = power();
+      }
+      --depth_;
+      return value;
+    }
+    std::optional<double> power() {
+      auto base = primary();
+      if (base && accept('^')) {
+        const auto exponent = unary();
+        return exponent ? std::optional<double>(std::pow(*base, *exponent)) : std::nullopt;
+      }
+      return base;
+    }
+    std::optional<double> primary() {
+      skip();
+      if (accept('(')) {
+        const auto value = sum();
+        return value && accept(')') ? value : std::nullopt;
+      }
+      std::size_t end = at_;
+      while (end < text_.size() &&
+             (std::isalnum(static_cast<unsigned char>(text_[end])) || text_[end] == '.' ||
+              ((text_[end] == '-' || text_[end] == '+') && end > at_ &&
+               (text_[end - 1] == 'e' || text_[end - 1] == 'E') &&
+               std::isdigit(static_cast<unsigned char>(text_[at_])))))
+        ++end;
+      const std::string word(text_.substr(at_, end - at_));
+      at_ = end;
+      if (word == "pi") return 3.14159265358979323846;
+      const ParsedNumber n = parse_number(word);
+      if (n.error == NumberError::None) return n.value;
+      return std::nullopt;
+    }
+    std::string_view text_;
+    std::size_t at_ = 0;
+    int depth_ = 0;
+  };
 
   // ---- variables --------------------------------------------------------------------------------
   void variables(long long declared, const std::map<long long, SectionData>& sections,
@@ -284,32 +402,97 @@ class FisReader {
     } else {
       missing(section, "Range");
     }
+    fuzzylite_keys(section, output, v);
+    const std::vector<std::string> known =
+        output ? std::vector<std::string>{"Name",    "Range",   "NumMFs",       "MF1",
+                                          "Enabled", "Default", "LockPrevious", "LockRange"}
+               : std::vector<std::string>{"Name", "Range", "NumMFs", "MF1", "Enabled"};
     for (const auto& [key, located] : section.keys)
-      if (key != "Name" && key != "Range" && key != "NumMFs")
-        d_.error(at(*located.line), "unknown key '" + key + "' in [" + section.name + "]" +
-                                        suggest(key, {"Name", "Range", "NumMFs", "MF1"}));
+      if (std::find(known.begin(), known.end(), key) == known.end())
+        d_.error(at(*located.line),
+                 "unknown key '" + key + "' in [" + section.name + "]" + suggest(key, known));
+    // The MF lines win over NumMFs, and are read in order: the k-th MF line is MF k whatever its
+    // key says (MATLAB's and Octave's readfis read them so; slcp1.fis has two MF2 lines).
     const auto declared = count(section, "NumMFs");
-    if (declared) {
-      for (const auto& [number, located] : section.memberships)
-        if (number > *declared)
-          d_.error(at(*located.line),
-                   "MF" + std::to_string(number) + " beyond NumMFs=" + std::to_string(*declared));
-      for (long long m = 1; m <= *declared; ++m)
-        if (!section.memberships.count(m) && !broken(section))
-          d_.error(at(*find(section, "NumMFs")->line),
-                   "NumMFs=" + std::to_string(*declared) + " but MF" + std::to_string(m) + " is missing");
+    const auto present = static_cast<long long>(section.memberships.size());
+    for (long long m = 1; m <= present; ++m) {
+      const auto& [number, entry] = section.memberships[static_cast<std::size_t>(m - 1)];
+      if (number != m)
+        d_.warning(at(*entry.line), "MF" + std::to_string(number) + " is membership function line " +
+                                        std::to_string(m) + " of [" + section.name + "]: read as MF" +
+                                        std::to_string(m) + ", as MATLAB and Octave read MF lines in order");
     }
+    const bool syntax_error = broken(section);  // an MF line did not parse: reported, counts unknown
+    if (declared && !syntax_error && *declared != present)
+      d_.warning(at(*find(section, "NumMFs")->line),
+                 "NumMFs=" + std::to_string(*declared) + " but [" + section.name + "] has " +
+                     std::to_string(present) + " membership function" + (present == 1 ? "" : "s") + ": the " +
+                     std::to_string(present) + " MF lines are read, as MATLAB reads them");
+    long long position = 0;
     for (const auto& [number, located] : section.memberships) {
-      if (declared && number > *declared) continue;
+      ++position;
       const auto* mf = boost::get<fis_ast::Membership>(&located.value->get());
       if (!mf) {
         d_.error(at(*located.line), "MF" + std::to_string(number) + " must be 'name':'type',[parameters]");
         continue;
       }
-      v.terms.push_back(term(*mf, output, sugeno, static_cast<int>(number)));
+      TermSpec t = term(*mf, output, sugeno, static_cast<int>(position));
+      // Rule lines name MFs by index: two MFs of one name (MATLAB's juggler.fis has nine
+      // 'out1mf') must stay apart in the model, whose rules name terms.
+      if (!t.name.value.empty()) {
+        std::string unique = t.name.value;
+        for (int k = 2; std::any_of(v.terms.begin(), v.terms.end(),
+                                    [&](const TermSpec& other) { return other.name.value == unique; });
+             ++k)
+          unique = t.name.value + "_" + std::to_string(k);
+        if (unique != t.name.value) {
+          d_.warning(t.name.where, "a second membership function named '" + t.name.value + "' in [" +
+                                       section.name + "]: renamed '" + unique +
+                                       "' (rule lines refer to MFs by number)");
+          t.name.value = unique;
+        }
+      }
+      v.terms.push_back(std::move(t));
     }
-    mf_counts_[output].push_back(declared.value_or(0));
+    mf_counts_[output].push_back(syntax_error ? declared.value_or(present) : present);
     return v;
+  }
+
+  // Keys fuzzylite's FisExporter writes (and its FisImporter reads): Enabled in every variable;
+  // Default, LockPrevious and LockRange in outputs, each a number (1 is true, as fuzzylite
+  // reads them: Op::isEq(value, 1)).
+  void fuzzylite_keys(const SectionData& section, bool output, VariableSpec& v) {
+    const auto flag = [&](const std::string& key) -> std::optional<Located<bool>> {
+      const Entry* entry = find(section, key);
+      if (!entry) return std::nullopt;
+      const auto* raw = boost::get<fis_ast::Raw>(&entry->value->get());
+      const ParsedNumber n = raw ? parse_number(raw->text) : ParsedNumber{};
+      if (!raw || n.error != NumberError::None) {
+        d_.error(at(*entry->line),
+                 key + " must be a number (1 for true, 0 for false), as fuzzylite writes it");
+        return std::nullopt;
+      }
+      return Located<bool>{std::fabs(n.value - 1.0) < 1e-6, at(*entry->line)};
+    };
+    v.enabled = flag("Enabled");
+    if (!output) return;
+    v.lock_range = flag("LockRange");
+    v.lock_previous = flag("LockPrevious");
+    if (v.lock_previous && v.lock_previous->value)
+      d_.warning(v.lock_previous->where,
+                 "LockPrevious (written by fuzzylite) is kept in the model, but MATLAB/Octave semantics "
+                 "have no previous value: evalfis gives NaN when no rule fires");
+    if (const Entry* entry = find(section, "Default")) {
+      const auto* raw = boost::get<fis_ast::Raw>(&entry->value->get());
+      if (!raw) {
+        d_.error(at(*entry->line), "Default must be a number or nan, as fuzzylite writes it");
+      } else {
+        v.default_value = LocatedText{raw->text, at(*entry->line)};
+        d_.warning(at(*entry->line),
+                   "Default (written by fuzzylite) is kept in the model, but MATLAB/Octave semantics have no "
+                   "default value: evalfis gives NaN when no rule fires");
+      }
+    }
   }
 
   TermSpec term(const fis_ast::Membership& mf, bool output, bool sugeno, int mf_number) {
@@ -337,18 +520,40 @@ class FisReader {
     }
     t.type = {std::string(type->fll), at(mf.type)};
     const auto& items = mf.parameters.items;
-    if (type->fis == "linear") {
-      // MATLAB's linear: one coefficient per input, then the constant (fuzzylite's order too).
+    if (type->fis == "function") {
+      // fuzzylite's FisExporter writes a Function term as 'function',[FORMULA].
+      d_.error(at(mf.type),
+               "'function' (a fuzzylite Function term) cannot be evaluated with MATLAB/Octave "
+               "semantics, which a .fis model has; convert the fuzzylite engine to FLL instead");
+      t.reported = true;
+      return t;
+    }
+    if (type->fis == "linear" || type->fis == "discretemf") {
+      // MATLAB's linear: one coefficient per input, then the constant (fuzzylite's order too);
+      // fuzzylite's discretemf: x y pairs.
       for (const auto& item : items) t.parameters.push_back(number(item));
       return t;
     }
-    if (items.size() != type->order.size()) {
-      d_.error(items.size() > type->order.size() ? at(items[type->order.size()]) : at(mf.parameters.open),
-               "'" + std::string(type->fis) + "' takes " + std::to_string(type->order.size()) +
-                   " parameters (" + std::string(type->signature) + "), found " +
-                   std::to_string(items.size()));
+    if (items.size() < type->order.size()) {
+      d_.error(at(mf.parameters.open), "'" + std::string(type->fis) + "' takes " +
+                                           std::to_string(type->order.size()) + " parameters (" +
+                                           std::string(type->signature) + "), found " +
+                                           std::to_string(items.size()));
       t.reported = true;
       return t;
+    }
+    if (items.size() > type->order.size()) {
+      // Old MATLAB files pad every parameter list to the longest one with zeros
+      // ('trimf',[0 5 10 0]); MATLAB's MF functions read only the parameters they take.
+      std::string extra;
+      for (std::size_t i = type->order.size(); i < items.size(); ++i)
+        extra += (extra.empty() ? "" : " ") + items[i].text;
+      d_.warning(at(items[type->order.size()]),
+                 "'" + std::string(type->fis) + "' takes " + std::to_string(type->order.size()) +
+                     " parameters (" + std::string(type->signature) + "): the extra " + extra +
+                     (items.size() - type->order.size() == 1 ? " is ignored, as MATLAB ignores it"
+                                                             : " are ignored, as MATLAB ignores them") +
+                     " (old MATLAB files pad parameter lists with zeros)");
     }
     for (std::size_t fll_index : type->order) t.parameters.push_back(number(items[fll_index]));
     return t;
@@ -369,6 +574,9 @@ class FisReader {
   }
 
   LocatedText method(const Quoted& name, const std::string& key, bool tnorm) {
+    // An empty method (fuzzylite's FisExporter writes AndMethod='' for a rule block without a
+    // conjunction): no operator, as fuzzylite's FisImporter reads it.
+    if (name.text.empty()) return {"none", name.where};
     const auto mapped = tnorm ? fis_tnorm(name.text) : fis_snorm(name.text);
     if (!mapped) {
       std::vector<std::string> names;
@@ -383,6 +591,10 @@ class FisReader {
   }
 
   void defuzzifier(const Quoted& name, bool sugeno, VariableSpec& v) {
+    if (name.text.empty()) {  // DefuzzMethod='' (fuzzylite): no defuzzifier
+      v.defuzzifier_none = true;
+      return;
+    }
     const auto mapped = fis_defuzzifier(name.text);
     const bool weighted = name.text == "wtaver" || name.text == "wtsum";
     if (!mapped || weighted != sugeno) {
@@ -434,15 +646,31 @@ class FisReader {
           ok = false;
           return;
         }
-        if (n.value != std::trunc(n.value)) {
-          d_.error(at(token), "fractional index " + token.text +
-                                  ": Octave's hedges (1.2 = very, ...) are not "
-                                  "supported; write whole indices");
-          ok = false;
-          return;
+        // Octave's hedges: the fraction of an index (get_mf_index_and_hedge.m: the power is
+        // round(100 * fraction) / 10), the sign NOT.
+        const double magnitude = std::abs(n.value);
+        std::string hedges;
+        if (magnitude != std::trunc(magnitude) && magnitude < 1e9) {
+          const auto hedge = octave_hedge(magnitude - std::trunc(magnitude));
+          if (!hedge) {
+            d_.error(at(token), "index " + token.text + ": Octave's custom hedge (the power " +
+                                    format_power(magnitude - std::trunc(magnitude)) +
+                                    ") has no hedge to stand for it; the toolkit's hedges are .05 "
+                                    "(somewhat), .2 (very), .3 (extremely) and .4 (very very)");
+            ok = false;
+            return;
+          }
+          if (std::trunc(magnitude) == 0)
+            d_.warning(at(token), "index " + token.text +
+                                      " has no membership function (its whole part is 0: don't care); Octave "
+                                      "ignores its hedge, and so does this reader");
+          else if (hedge->empty())
+            d_.warning(at(token),
+                       "index " + token.text + ": the hedge .1 is the power 1 (no change), read as no hedge");
+          hedges = *hedge;
         }
         // Out of range before the cast: a double beyond long long's range makes it undefined.
-        if (std::abs(n.value) > static_cast<double>(mf_count)) {
+        if (std::trunc(magnitude) > static_cast<double>(mf_count)) {
           if (v.terms.size() == mf_count)
             d_.error(at(token), "index " + token.text + " of '" + v.name.value +
                                     "' is out of range (it has " + std::to_string(mf_count) +
@@ -462,7 +690,7 @@ class FisReader {
           ok = false;
           return;
         }
-        into.push_back(v.name.value + " is " + (index < 0 ? "not " : "") +
+        into.push_back(v.name.value + " is " + (index < 0 ? "not " : "") + hedges +
                        v.terms[static_cast<std::size_t>(std::llabs(index)) - 1].name.value);
       };
       for (std::size_t i = 0; i < in.size(); ++i)
@@ -501,6 +729,44 @@ class FisReader {
       for (std::size_t k = weight_at; k <= rule.text.size(); ++k) rule.offsets[k] = at(line->weight).offset;
       block.rules.push_back(std::move(rule));
     }
+  }
+
+  // The hedges (as rule-language words, each followed by a blank) of an Octave index's
+  // fraction: the toolkit raises the membership to the power round(100 * fraction) / 10. The
+  // built-in ones (showrule.m) and the powers their combinations make exactly; nullopt for
+  // another power.
+  static std::optional<std::string> octave_hedge(double fraction) {
+    const long hundredths = std::lround(100.0 * fraction);
+    switch (hundredths) {
+      case 0:
+      case 10:  // the power 1
+        return std::string();
+      case 5:
+        return std::string("somewhat ");
+      case 20:
+        return std::string("very ");
+      case 30:
+        return std::string("extremely ");
+      case 40:
+        return std::string("very very ");
+      case 15:  // (mu^3)^0.5
+        return std::string("somewhat extremely ");
+      case 45:  // ((mu^3)^3)^0.5
+        return std::string("somewhat extremely extremely ");
+      case 60:
+        return std::string("very extremely ");
+      case 80:
+        return std::string("very very very ");
+      case 90:
+        return std::string("extremely extremely ");
+      default:
+        return std::nullopt;
+    }
+  }
+  static std::string format_power(double fraction) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.1f", static_cast<double>(std::lround(100.0 * fraction)) / 10.0);
+    return buffer;
   }
 
   // ---- helpers ----------------------------------------------------------------------------------
