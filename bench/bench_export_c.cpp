@@ -134,7 +134,8 @@ int main(int argc, char** argv) {
     for (std::size_t k = begin; k < end; ++k) {
       for (std::size_t i = 0; i < kInputs; ++i) reference->getInputVariable(i)->setValue(x[k * kInputs + i]);
       reference->process();
-      for (std::size_t o = 0; o < kOutputs; ++o) y_fl[k * kOutputs + o] = reference->getOutputVariable(o)->getValue();
+      for (std::size_t o = 0; o < kOutputs; ++o)
+        y_fl[k * kOutputs + o] = reference->getOutputVariable(o)->getValue();
     }
     t1 = thread_cpu_ns();
     t_fl.push_back((t1 - t0) / kBatch);
@@ -152,7 +153,8 @@ int main(int argc, char** argv) {
     if (std::isnan(y_c[k])) continue;
     c_vs_native = std::max(c_vs_native, std::fabs(y_c[k] - y_native[k]));
     c_vs_fuzzylite = std::max(c_vs_fuzzylite, std::fabs(y_c[k] - y_fl[k]));
-    if (!std::isnan(y_float[k])) float_vs_native = std::max(float_vs_native, std::fabs(y_float[k] - y_native[k]) / width);
+    if (!std::isnan(y_float[k]))
+      float_vs_native = std::max(float_vs_native, std::fabs(y_float[k] - y_native[k]) / width);
   }
   const double c = median(t_c), native = median(t_native), single = median(t_float), fl = median(t_fl);
   std::printf(

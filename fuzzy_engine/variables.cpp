@@ -33,8 +33,8 @@ std::optional<std::size_t> find_output(const EngineModel& model, std::string_vie
 
 std::size_t input_index(const Engine& engine, std::string_view name) {
   if (const auto index = find_input(engine.model(), name)) return *index;
-  throw UnknownVariable("'" + std::string(name) + "' is not an input of " + engine_name(engine) + "; its inputs are: " +
-                        names_of(engine.model().inputs));
+  throw UnknownVariable("'" + std::string(name) + "' is not an input of " + engine_name(engine) +
+                        "; its inputs are: " + names_of(engine.model().inputs));
 }
 
 std::size_t output_index(const Engine& engine, std::string_view name) {
@@ -57,10 +57,11 @@ std::vector<double> input_vector(const Engine& engine, const NamedValues& inputs
     if (inputs.find(in.name) == inputs.end()) missing += (missing.empty() ? "'" : ", '") + in.name + "'";
   if (!unknown.empty() || !missing.empty()) {
     std::string message;
-    if (!unknown.empty()) message = unknown + (unknown.find(',') == std::string::npos ? " is not an input" : " are not inputs");
-    if (!missing.empty())
-      message += (message.empty() ? "" : "; ") + std::string("no value for ") + missing;
-    throw UnknownVariable(message + " (the inputs of " + engine_name(engine) + ": " + names_of(model.inputs) + ")");
+    if (!unknown.empty())
+      message = unknown + (unknown.find(',') == std::string::npos ? " is not an input" : " are not inputs");
+    if (!missing.empty()) message += (message.empty() ? "" : "; ") + std::string("no value for ") + missing;
+    throw UnknownVariable(message + " (the inputs of " + engine_name(engine) + ": " + names_of(model.inputs) +
+                          ")");
   }
   return vector;
 }

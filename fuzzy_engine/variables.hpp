@@ -3,8 +3,8 @@
 //   const fuzzy::Engine engine = fuzzy::compile(model);
 //   fuzzy::Workspace workspace(engine);
 //   // Convenient (allocates): names in, names out.
-//   const fuzzy::NamedValues out = fuzzy::evaluate(engine, {{"course", 0.3}, {"motion", 1.0}, ...}, workspace);
-//   double speed = out.at("speed");
+//   const fuzzy::NamedValues out = fuzzy::evaluate(engine, {{"course", 0.3}, {"motion", 1.0}, ...},
+//   workspace); double speed = out.at("speed");
 //   // In a control loop (allocates nothing): resolve the names once, then use indices.
 //   const std::size_t course = fuzzy::input_index(engine, "course");  // throws UnknownVariable
 //   inputs[course] = 0.3;  fuzzy::evaluate(engine, inputs, workspace, outputs);

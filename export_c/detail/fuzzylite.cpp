@@ -681,7 +681,10 @@ class Writer {
     bool any_enabled = false;
     for (const Proposition& p : rule.consequents)
       any_enabled = any_enabled || m_.outputs[static_cast<std::size_t>(p.variable)].enabled;
-    if (!any_enabled) return;
+    if (!any_enabled) {
+      lines.push_back("(void)d;  /* the rule concludes only disabled outputs */");
+      return;
+    }
     bool needs_t = false;  // some consequent reads the running degree (not only a flag)
     for (const Proposition& p : rule.consequents) {
       const auto o = static_cast<std::size_t>(p.variable);

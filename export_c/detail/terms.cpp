@@ -287,6 +287,8 @@ void fuzzylite_body(const fuzzy::TermShape& shape, Body& b) {
             b.line("return " + b.times(t.height, "(" + b.L(t.vertex_c) + " - x)") + " / " +
                    b.L(t.vertex_c - t.vertex_b) + ";");
           }
+        } else if constexpr (std::is_same_v<Type, Function>) {
+          throw std::logic_error("export_c: a Function term (generate() refuses them first)");
         } else {
           static_assert(std::is_same_v<Type, Constant> || std::is_same_v<Type, Linear>);
           throw std::logic_error("export_c: a Constant or Linear term has no membership function");
@@ -319,6 +321,8 @@ std::string term_text(const fuzzy::TermShape& shape) {
             add(y);
           }
           if (t.height != 1.0) add(t.height);
+        } else if constexpr (std::is_same_v<Type, Function>) {
+          text += " " + t.formula;
         } else {
           // Every other type: its parameters in fuzzylite's order, then the height if not 1.
           const auto fields = [&](auto... values) { (add(values), ...); };

@@ -16,7 +16,8 @@ namespace fz = fuzzynav::fuzzy;
 
 std::vector<Case> file_cases(std::size_t rows, std::uint64_t seed) {
   std::vector<std::filesystem::path> files;
-  for (const char* folder : {"/rulebases", "/tests/dsl/data/valid", "/tests/dsl/data/fis"})
+  for (const char* folder : {"/rulebases", "/tests/dsl/data/valid", "/tests/dsl/data/fis",
+                             "/tests/corpus/fll", "/tests/corpus/fcl", "/tests/corpus/fis"})
     for (const auto& entry : std::filesystem::directory_iterator(std::string(FUZZYNAV_SOURCE_DIR) + folder))
       if (dsl::format_from_extension(entry.path())) files.push_back(entry.path());
   std::sort(files.begin(), files.end());

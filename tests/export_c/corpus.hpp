@@ -22,7 +22,8 @@ struct Case {
   std::vector<std::vector<double>> inputs;  // evaluated in order, with one state (lock-previous)
 };
 
-// The rulebase files of the corpus (rulebases/, tests/dsl/data/valid, tests/dsl/data/fis), each
+// The rulebase files of the corpus (rulebases/, tests/dsl/data/valid, tests/dsl/data/fis, and the
+// real-world files of tests/corpus/fll, fcl and fis), each
 // with `rows` random input vectors (mostly in range, some outside, some NaN and infinite).
 std::vector<Case> file_cases(std::size_t rows, std::uint64_t seed);
 

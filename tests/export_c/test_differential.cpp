@@ -13,7 +13,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <variant>
 
+#include "../fuzzy_engine/random_model.hpp"
 #include "corpus.hpp"
 #include "fuzzy_engine/engine.hpp"
 
@@ -55,10 +57,50 @@ constexpr std::uint64_t kDefaultEngines = 100;
 // The corpus: every file, the random fuzzylite engines, the random MATLAB ones. The C compile
 // is what costs (gcc -O2: ~70 ms per random engine, so the default keeps this test near 10 s);
 // a wider sweep goes through FUZZYNAV_EXPORT_ENGINES.
+// Whether the model uses what export c refuses (Function terms, chained inference).
+bool unsupported(const fz::EngineModel& model) {
+  for (const fz::InputVariable& in : model.inputs)
+    for (const fz::Term& term : in.terms)
+      if (std::holds_alternative<fz::Function>(term.shape)) return true;
+  for (const fz::OutputVariable& out : model.outputs)
+    for (const fz::Term& term : out.terms)
+      if (std::holds_alternative<fz::Function>(term.shape)) return true;
+  for (const fz::RuleBlock& block : model.rule_blocks)
+    for (const fz::Rule& rule : block.rules)
+      for (const fz::Proposition& p : rule.propositions)
+        if (p.kind == fz::VariableKind::Output) return true;
+  return false;
+}
+
+// The file cases the exporter writes; those it refuses must be exactly the unsupported ones,
+// refused with ExportError (not a crash, not wrong code).
+std::vector<Case> exportable(std::vector<Case> cases, std::size_t& refused) {
+  std::vector<Case> kept;
+  for (Case& c : cases) {
+    fuzzynav::export_c::Options options;
+    options.name = "probe";
+    try {
+      (void)fuzzynav::export_c::generate(c.model, options);
+    } catch (const fuzzynav::export_c::ExportError& e) {
+      INFO(c.label << ": " << e.what());
+      CHECK(unsupported(c.model));
+      ++refused;
+      continue;
+    }
+    CHECK_FALSE(unsupported(c.model));
+    kept.push_back(std::move(c));
+  }
+  return kept;
+}
+
 std::vector<Case> corpus(std::uint64_t seed_offset) {
   const std::uint64_t seed = env_or("FUZZYNAV_EXPORT_SEED", 20240611) + seed_offset;
   const std::uint64_t engines = env_or("FUZZYNAV_EXPORT_ENGINES", kDefaultEngines);
-  std::vector<Case> cases = file_cases(200, seed);
+  std::size_t refused = 0;
+  std::vector<Case> cases = exportable(file_cases(200, seed), refused);
+  WARN("export c: " << cases.size() << " files exported, " << refused
+                    << " refused (Function terms or chained inference)");
+  CHECK(cases.size() > 100);  // rulebases/, tests/dsl/data, tests/corpus: most files are exported
   for (Case& c : random_cases(engines, seed, false)) cases.push_back(std::move(c));
   for (Case& c : random_cases(engines / 3, seed + 1, true)) cases.push_back(std::move(c));
   return cases;
@@ -145,4 +187,34 @@ TEST_CASE("export c: the corpus built with gcc agrees with the engine", "[export
 
 TEST_CASE("export c: the corpus built with clang agrees with the engine", "[export_c][differential]") {
   differential("clang");
+}
+
+TEST_CASE("export c: Function terms and chained inference are refused by name", "[export_c]") {
+  Rng rng(99);
+  int functions = 0, chained = 0;
+  for (int k = 0; k < 60; ++k) {
+    RandomEngineOptions random;
+    random.functions = k % 2 == 0;
+    random.chained = k % 2 == 1;
+    const fz::EngineModel model = random_engine(rng, random);
+    fuzzynav::export_c::Options options;
+    options.name = "refused";
+    if (!unsupported(model)) {
+      CHECK_NOTHROW(fuzzynav::export_c::generate(model, options));
+      continue;
+    }
+    try {
+      (void)fuzzynav::export_c::generate(model, options);
+      FAIL("exported a model with Function terms or chained inference");
+    } catch (const fuzzynav::export_c::ExportError& e) {
+      const std::string what = e.what();
+      const bool function = what.find("Function term") != std::string::npos;
+      const bool chain = what.find("chained inference") != std::string::npos;
+      CHECK((function || chain));
+      functions += function;
+      chained += chain;
+    }
+  }
+  CHECK(functions > 5);
+  CHECK(chained > 5);
 }

@@ -42,7 +42,8 @@ fz::EngineModel model() {
   for (int input = 0; input < 2; ++input)
     for (int high = 0; high < 2; ++high) {
       fz::Rule rule;
-      rule.propositions.push_back({input, 0, high ? std::vector<fz::Hedge>{} : std::vector<fz::Hedge>{fz::Hedge::Not}});
+      rule.propositions.push_back(
+          {input, 0, high ? std::vector<fz::Hedge>{} : std::vector<fz::Hedge>{fz::Hedge::Not}});
       rule.antecedent.push_back({fz::AntecedentNode::Kind::Proposition, 0});
       rule.consequents.push_back({input, high ? 0 : 1, {}});
       block.rules.push_back(rule);
@@ -59,7 +60,7 @@ TEST_CASE("by name: indices follow the model's order", "[variables]") {
   CHECK(fz::input_index(engine, "alpha") == 1);
   CHECK(fz::output_index(engine, "y") == 0);
   CHECK(fz::output_index(engine, "b") == 1);
-  CHECK(fz::find_input(engine.model(), "y") == std::nullopt);  // an output, not an input
+  CHECK(fz::find_input(engine.model(), "y") == std::nullopt);   // an output, not an input
   CHECK(fz::find_output(engine.model(), "Y") == std::nullopt);  // case-sensitive
 }
 
@@ -67,7 +68,8 @@ TEST_CASE("by name: unknown names are errors that list the valid ones", "[variab
   const fz::Engine engine = fz::compile(model());
   CHECK_THROWS_WITH(fz::input_index(engine, "alpah"),
                     "'alpah' is not an input of 'named'; its inputs are: zeta, alpha");
-  CHECK_THROWS_WITH(fz::output_index(engine, "zeta"), "'zeta' is not an output of 'named'; its outputs are: y, b");
+  CHECK_THROWS_WITH(fz::output_index(engine, "zeta"),
+                    "'zeta' is not an output of 'named'; its outputs are: y, b");
   CHECK_THROWS_WITH(fz::input_vector(engine, {{"zeta", 0.5}}),
                     "no value for 'alpha' (the inputs of 'named': zeta, alpha)");
   CHECK_THROWS_WITH(fz::input_vector(engine, {{"zeta", 0.5}, {"alpha", 0.5}, {"beta", 1.0}}),
