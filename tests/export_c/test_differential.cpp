@@ -218,3 +218,57 @@ TEST_CASE("export c: Function terms and chained inference are refused by name", 
   CHECK(functions > 5);
   CHECK(chained > 5);
 }
+
+// --float: the files of the corpus in single precision against the engine (double). Float
+// carries ~7 digits (epsilon 1.2e-7); each membership degree and the centroid's sums over up to
+// a few hundred samples round at that level, so the typical output error is ~1e-7..1e-6 of the
+// output's range. A few inputs lie where a rule's degree crosses a threshold (an activation
+// threshold, a Binary edge, the 1e-6 tolerance of fuzzylite's comparisons) or where a Mamdani
+// output is barely activated (the centroid of a few tiny values), and there one rounding can
+// move the output far: the bounds below are on the 99th percentile, which those cannot reach,
+// and on the median; the maximum is reported (docs/export-c.md records these figures).
+TEST_CASE("export c --float: accuracy against the engine", "[export_c][differential][float]") {
+  const auto compiler = find_c_compiler("gcc");
+  if (!compiler) {
+    WARN("SKIPPED: no gcc found");
+    return;
+  }
+  std::size_t refused = 0;
+  const std::vector<Case> cases = exportable(file_cases(100, 20240612), refused);
+  const CRun run = run_exported(cases, scratch("float"), *compiler, {"-O2"}, fuzzynav::export_c::Precision::Float);
+  if (!run.error.empty()) FAIL(run.error);
+  std::vector<double> errors;
+  std::size_t nan_mismatch = 0;
+  double worst = 0.0;
+  std::string worst_label;
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const auto expected = engine_outputs(cases[k]);
+    for (std::size_t r = 0; r < expected.size(); ++r)
+      for (std::size_t o = 0; o < expected[r].size(); ++o) {
+        const double e = expected[r][o], c = run.outputs[k][r][o];
+        if (std::isnan(e) || std::isnan(c)) {
+          nan_mismatch += std::isnan(e) != std::isnan(c);
+          continue;
+        }
+        const double width = cases[k].model.outputs[o].maximum - cases[k].model.outputs[o].minimum;
+        const double scale = std::max(std::fabs(e), std::isfinite(width) && width > 0 ? width : 1.0);
+        const double error = std::fabs(c - e) / scale;
+        errors.push_back(error);
+        if (error > worst) {
+          worst = error;
+          worst_label = cases[k].label + ", output " + cases[k].model.outputs[o].name;
+        }
+      }
+  }
+  REQUIRE(errors.size() > 1000);
+  std::sort(errors.begin(), errors.end());
+  const double p50 = errors[errors.size() / 2], p99 = errors[errors.size() * 99 / 100];
+  WARN("export c --float: " << errors.size() << " outputs, error relative to the range: median " << p50
+                            << ", 99th percentile " << p99 << ", max " << worst << " (" << worst_label << "); "
+                            << nan_mismatch << " NaN mismatches");
+  CHECK(p50 < 1e-5);
+  CHECK(p99 < 1e-4);
+  // NaN where the engine gives NaN (NaN inputs, nothing activated): float does not change that
+  // except at a degree that rounds to or from 0; allow a handful in thousands.
+  CHECK(nan_mismatch * 200 < errors.size());
+}
