@@ -18,6 +18,8 @@ function(fuzzynav_target_flags target)
   endif()
 endfunction()
 
+set(FUZZYNAV_HEADER_ONLY_DEPS nlohmann_json::nlohmann_json Boost::headers)
+
 # fuzzynav_add_module(NAME SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
 # Builds the static library fuzzynav_<NAME>, aliased fuzzynav::<NAME> and exported under that
 # name. Headers live next to the sources; the include root is the repository root, so code
@@ -34,7 +36,18 @@ function(fuzzynav_add_module name)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fuzzynav>)
   target_compile_features(${target} PUBLIC cxx_std_20)
-  target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  # A header-only library used privately (nlohmann-json, Boost's headers) is needed to compile
+  # the module, never to link it: $<BUILD_INTERFACE:> keeps it out of the installed targets'
+  # link interface, so that find_package(fuzzynav) does not ask for it (cmake/fuzzynavConfig).
+  set(private_deps "")
+  foreach(dep IN LISTS ARG_PRIVATE_DEPS)
+    if(dep IN_LIST FUZZYNAV_HEADER_ONLY_DEPS)
+      list(APPEND private_deps "$<BUILD_INTERFACE:${dep}>")
+    else()
+      list(APPEND private_deps "${dep}")
+    endif()
+  endforeach()
+  target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${private_deps})
   fuzzynav_target_flags(${target})
   if(FUZZYNAV_SANITIZE)
     # Sanitized objects need the sanitizer runtimes wherever they are linked, also in a

@@ -235,7 +235,8 @@ TEST_CASE("export c --float: accuracy against the engine", "[export_c][different
   }
   std::size_t refused = 0;
   const std::vector<Case> cases = exportable(file_cases(100, 20240612), refused);
-  const CRun run = run_exported(cases, scratch("float"), *compiler, {"-O2"}, fuzzynav::export_c::Precision::Float);
+  const CRun run =
+      run_exported(cases, scratch("float"), *compiler, {"-O2"}, fuzzynav::export_c::Precision::Float);
   if (!run.error.empty()) FAIL(run.error);
   std::vector<double> errors;
   std::size_t nan_mismatch = 0;
@@ -264,10 +265,11 @@ TEST_CASE("export c --float: accuracy against the engine", "[export_c][different
   std::sort(errors.begin(), errors.end());
   const double p50 = errors[errors.size() / 2], p99 = errors[errors.size() * 99 / 100];
   WARN("export c --float: " << errors.size() << " outputs, error relative to the range: median " << p50
-                            << ", 99th percentile " << p99 << ", max " << worst << " (" << worst_label << "); "
-                            << nan_mismatch << " NaN mismatches");
-  CHECK(p50 < 1e-5);
-  CHECK(p99 < 1e-4);
+                            << ", 99th percentile " << p99 << ", max " << worst << " (" << worst_label
+                            << "); " << nan_mismatch << " NaN mismatches");
+  // Measured: median 1.6e-8, 99th percentile 6.1e-7 (gcc 12, x86-64); the bounds leave 60x / 16x.
+  CHECK(p50 < 1e-6);
+  CHECK(p99 < 1e-5);
   // NaN where the engine gives NaN (NaN inputs, nothing activated): float does not change that
   // except at a degree that rounds to or from 0; allow a handful in thousands.
   CHECK(nan_mismatch * 200 < errors.size());
