@@ -83,7 +83,7 @@ const CommandRegistration registration{Command{
       sub.require_subcommand(1);
       CLI::App* c = sub.add_subcommand(
           "c", "DIR/NAME.h and DIR/NAME.c: C99 needing only libm, same outputs as `fuzzynav eval`");
-      c->add_option("RULEBASE", options->rulebase, "Rulebase file (.fll, .json, .fis)")->required();
+      c->add_option("RULEBASE", options->rulebase, "Rulebase file (.fll, .json, .fis, .fcl)")->required();
       add_output_option(*c, options->output, "Directory to write NAME.h and NAME.c into (created if missing)")
           ->required();
       c->add_option("--name", options->name,

@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// fuzzynav export c (issue 17) as a user runs it: the paper's navigator written, compiled with
+// the strictest C99 flags and run, agreeing with `fuzzynav eval`; what is refused and the
+// usage errors, with nothing left behind.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "run.hpp"
+
+using fuzzynav::test::fresh_directory;
+using fuzzynav::test::run_fuzzynav;
+
+namespace {
+
+const std::vector<std::string> kInputs{"course=0.3",       "proximityFwd=3", "proximityBck=3",
+                                       "proximityRgt=0.4", "proximityLft=3", "motion=1"};
+
+double output_of(const std::string& text, const std::string& name) {
+  const auto at = text.find(name + " = ");
+  REQUIRE(at != std::string::npos);
+  return std::strtod(text.c_str() + at + name.size() + 3, nullptr);
+}
+
+}  // namespace
+
+TEST_CASE("export c: the paper's navigator compiles as strict C99 and agrees with eval", "[export]") {
+  const auto dir = fresh_directory("export", "rodic");
+  const auto r = run_fuzzynav({"export", "c", "rulebases/rodic_mester.fll", "-o", dir.string()});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("rodic_mester.h") != std::string::npos);
+  REQUIRE(std::filesystem::exists(dir / "rodic_mester.h"));
+  REQUIRE(std::filesystem::exists(dir / "rodic_mester.c"));
+  {
+    std::ofstream driver(dir / "main.c");
+    driver << "#include <stdio.h>\n#include \"rodic_mester.h\"\n"
+              "int main(void)\n{\n  const double in[RODIC_MESTER_INPUT_COUNT] = {0.3, 3, 3, 0.4, 3, 1};\n"
+              "  double out[RODIC_MESTER_OUTPUT_COUNT];\n  int s = rodic_mester_evaluate(in, out);\n"
+              "  printf(\"speed = %.17g\\nyawrate = %.17g\\n\", out[0], out[1]);\n  return s;\n}\n";
+  }
+  const std::string cc = std::system("command -v gcc >/dev/null 2>&1") == 0 ? "gcc" : "cc";
+  const std::string build = cc + " -std=c99 -pedantic -Wall -Wextra -Werror -O1 -o " +
+                            (dir / "nav").string() + " " + (dir / "main.c").string() + " " +
+                            (dir / "rodic_mester.c").string() + " -lm > " + (dir / "cc.log").string() +
+                            " 2>&1";
+  const int built = std::system(build.c_str());
+  if (built != 0) {
+    std::ifstream log(dir / "cc.log");
+    std::stringstream text;
+    text << log.rdbuf();
+    FAIL(build << "\n" << text.str());
+  }
+  REQUIRE(std::system(((dir / "nav").string() + " > " + (dir / "c.txt").string()).c_str()) == 0);
+  std::ifstream c_out(dir / "c.txt");
+  std::stringstream c_text;
+  c_text << c_out.rdbuf();
+  std::vector<std::string> eval_args{"eval", "rulebases/rodic_mester.fll"};
+  eval_args.insert(eval_args.end(), kInputs.begin(), kInputs.end());
+  const auto eval = run_fuzzynav(eval_args);
+  REQUIRE(eval.exit_code == 0);
+  for (const char* name : {"speed", "yawrate"}) {
+    const double c = output_of(c_text.str(), name), engine = output_of(eval.out, name);
+    INFO(name << ": C " << c << ", eval " << engine);
+    CHECK(std::abs(c - engine) <= 1e-12 * std::max(1.0, std::abs(engine)));  // issue 17's bound
+  }
+}
+
+TEST_CASE("export c: --name, --float, the default name from the stem", "[export]") {
+  const auto dir = fresh_directory("export", "names");
+  auto r = run_fuzzynav(
+      {"export", "c", "rulebases/rodic_mester.fll", "--output", dir.string(), "--name", "nav", "--float"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  std::ifstream header(dir / "nav.h");
+  std::stringstream text;
+  text << header.rdbuf();
+  CHECK(text.str().find("#define NAV_INPUT_COUNT 6") != std::string::npos);
+  CHECK(text.str().find("int nav_evaluate(const double inputs[NAV_INPUT_COUNT]") != std::string::npos);
+  CHECK(text.str().find("single precision") != std::string::npos);
+  CHECK(std::filesystem::exists(dir / "nav.c"));
+}
+
+TEST_CASE("export c: refusals and usage errors leave no file", "[export]") {
+  const auto dir = fresh_directory("export", "refused");
+  // A Function term: invalid input for the exporter (1), named.
+  auto r =
+      run_fuzzynav({"export", "c", "tests/corpus/fll/fuzzylite_ts_approximation.fll", "-o", dir.string()});
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("Function term") != std::string::npos);
+  // A name C cannot use, an unknown language, no output directory: usage errors (2).
+  r = run_fuzzynav({"export", "c", "rulebases/rodic_mester.fll", "-o", dir.string(), "--name", "int"});
+  CHECK(r.exit_code == 2);
+  r = run_fuzzynav({"export", "cobol", "rulebases/rodic_mester.fll", "-o", dir.string()});
+  CHECK(r.exit_code == 2);
+  r = run_fuzzynav({"export", "c", "rulebases/rodic_mester.fll"});
+  CHECK(r.exit_code == 2);
+  // A rulebase with an error: 1, positioned.
+  std::ofstream(dir / "bad.fll") << "Engine: bad\nInputVariable: x\n  range: 1 0\n";
+  r = run_fuzzynav({"export", "c", (dir / "bad.fll").string(), "-o", dir.string()});
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("bad.fll:") != std::string::npos);
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    files += entry.path().extension() != ".fll";
+  CHECK(files == 0);
+}
