@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper's navigator (rulebases/rodic_mester.fll) three ways, in one run: the C that our own
 // `fuzzynav export c` wrote at build time (double and --float, compiled as C99 with the build's
 // flags: bench/CMakeLists.txt), the native engine, and fuzzylite 6 (reading the FLL file with

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The C exporter (`fuzzynav export c`, docs/export-c.md): a rulebase model -> dependency-free C99,
 # specialised to its terms and rules. Depends on the engine only (for the model, the membership
 # functions that pre-sample output terms, and fuzzy::compile, which validates the model first).

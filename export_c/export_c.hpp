@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A rulebase compiled to dependency-free C99 (`fuzzynav export c`, docs/export-c.md).
 //
 //   export_c::Options options;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Inputs and outputs by name, beside the positional API of engine.hpp (model order).
 //
 //   const fuzzy::Engine engine = fuzzy::compile(model);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The pieces of C text the exporter writes: number literals that read back exactly, the
 // precision of the generated code (double or float), and the library of small static helper
 // functions (fuzzylite's tolerant comparisons, NaN-ignoring min/max, the norms and hedges),

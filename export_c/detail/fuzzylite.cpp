@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The evaluation under fuzzylite 6 semantics, as straight-line C: docs/engine.md's rules step by
 // step (lock-range on the inputs; the memberships the rules read; each enabled rule block's
 // activation method computing and triggering its rules, with consequent hedges carried over;

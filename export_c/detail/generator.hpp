@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The two evaluation generators (fuzzylite 6 semantics, MATLAB/Octave semantics) and what they
 // share. Each writes the definitions a .c file needs before its evaluate function (term
 // functions, sample tables) and the statements of `NAME_evaluate_state`, which has the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The evaluation under MATLAB/Octave semantics (a model read from a .fis file): what evalfis of
 // Octave's fuzzy-logic-toolkit 0.4.6 computes, as docs/engine.md describes it and
 // fuzzy_engine/matlab.cpp implements it: firing strengths as one fold of the rule's connective

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Membership functions of single terms as C functions with every parameter folded into a
 // constant: fuzzylite 6's definitions (fuzzy_engine/detail/term_membership.hpp), fuzzylite's
 // Tsukamoto values (fuzzy_engine/membership.cpp), and the Octave toolkit's MF formulas

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The C exporter: unit tests of the generated text, and the differential tests that build the
 # export of the whole corpus with gcc and clang (child processes) and compare with the engine.
 # The compilers are looked up here and again at run time (tests/export_c/c_toolchain.cpp).

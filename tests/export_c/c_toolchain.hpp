@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // C compilers for the tests that build exported code: finding gcc and clang, running a child
 // process, compiling and running a program.
 #pragma once

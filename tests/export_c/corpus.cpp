@@ -1,6 +1,8 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "corpus.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -126,7 +128,7 @@ void write(const std::filesystem::path& path, const std::string& text) {
 
 CRun run_exported(const std::vector<Case>& cases, const std::filesystem::path& directory,
                   const CCompiler& compiler, const std::vector<std::string>& flags,
-                  export_c::Precision precision) {
+                  export_c::Precision precision, bool portable) {
   CRun run;
   std::vector<std::filesystem::path> sources;
   std::string driver = "#include <math.h>\n#include <stdio.h>\n\n";
@@ -142,6 +144,11 @@ CRun run_exported(const std::vector<Case>& cases, const std::filesystem::path& d
     write(directory / files.source_name, files.source);
     const std::string& n = options.name;
     const std::size_t ins = c.model.inputs.size(), outs = c.model.outputs.size();
+    if (portable) {
+      std::string upper = n;
+      for (char& ch : upper) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+      driver += "#define " + upper + "_PORTABLE 1\n";
+    }
     driver += "#include \"" + files.source_name + "\"\n";
     driver += "static const double " + n + "_in[" + std::to_string(c.inputs.size()) + "][" +
               std::to_string(ins) + "] = {\n";

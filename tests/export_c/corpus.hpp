@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The differential corpus of the exporter's tests: every rulebase in rulebases/, the valid
 // rulebases and .fis goldens of tests/dsl/data, random fuzzylite engines
 // (tests/fuzzy_engine/random_model.cpp) and random MATLAB-semantics engines derived from them,
@@ -41,9 +42,11 @@ struct CRun {
 // Exports every case into `directory` (as m0, m1, ...), writes a driver that includes every
 // generated .c file (one translation unit), builds it with `compiler` (strict flags plus
 // `flags`) and runs it.
+// `portable`: every file is built with NAME_PORTABLE defined (the plain C99 Centroid instead of
+// the SSE2/AVX kernels), the path of targets without SSE2.
 CRun run_exported(const std::vector<Case>& cases, const std::filesystem::path& directory,
                   const CCompiler& compiler, const std::vector<std::string>& flags,
-                  export_c::Precision precision);
+                  export_c::Precision precision, bool portable = false);
 
 // How far apart two outputs may be: both NaN, or within `relative` x the output's scale (the
 // larger of |engine value| and its range width; 1 for an infinite range).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The exported C against the engine, on the whole differential corpus, built with gcc and with
 // clang under -std=c99 -pedantic -Wall -Wextra -Werror (issue 17).
 //
@@ -118,8 +119,9 @@ std::string describe(const Case& c, std::size_t row, std::size_t output, double 
 // Every output of every case within 1e-12 of the engine (relative to the output's scale: the
 // larger of |value| and the range width). The C code performs the engine's operations in the
 // engine's order except the Centroid's sums of the common Maximum/Minimum case, which it splits
-// into 4 partial sums for SIMD: those differ from the engine's (16 partial sums) by a few ulps
-// of the sums (~1e-16 relative to the range), far inside 1e-12; everything else is bit-identical.
+// into partial sums (the SIMD kernels: the engine's own blocking, so mostly bit-identical; the
+// portable C: 4 partial sums): those differ from the engine's by a few ulps of the sums (~1e-16
+// relative to the range), far inside 1e-12; everything else is bit-identical.
 void check(const std::vector<Case>& cases, const CRun& run, double relative) {
   if (!run.error.empty()) FAIL(run.error);
   REQUIRE(run.outputs.size() == cases.size());
@@ -159,8 +161,8 @@ void check(const std::vector<Case>& cases, const CRun& run, double relative) {
                     << " bit-identical to the engine");
 }
 
-// The generated code is built as users build it: gcc at -O2 (with SIMD-friendly loops), clang
-// at -O1; under the sanitizer build, with AddressSanitizer and UBSan on the C code too.
+// The generated code is built as users build it: gcc at -O2 with the SIMD kernels, clang at -O1
+// with the portable C; under the sanitizer build, with AddressSanitizer and UBSan on the C code too.
 void differential(const std::string& family) {
   const auto compiler = find_c_compiler(family);
   if (!compiler) {
@@ -174,8 +176,10 @@ void differential(const std::string& family) {
 #ifdef FUZZYNAV_TEST_SANITIZED
   flags.insert(flags.end(), {"-fsanitize=address,undefined", "-fno-sanitize-recover=undefined"});
 #endif
-  const CRun run =
-      run_exported(cases, scratch(family), *compiler, flags, fuzzynav::export_c::Precision::Double);
+  // gcc builds the SIMD Centroid kernels (SSE2, AVX where the CPU has it), clang the portable
+  // C99 (NAME_PORTABLE), so that both paths are compared with the engine.
+  const CRun run = run_exported(cases, scratch(family), *compiler, flags,
+                                fuzzynav::export_c::Precision::Double, family == "clang");
   check(cases, run, 1e-12);
 }
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Inputs and outputs by name (fuzzy_engine/variables.hpp) against the positional API.
 #include <catch2/catch.hpp>
 
