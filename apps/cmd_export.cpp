@@ -2,7 +2,7 @@
 // fuzzynav export c RULEBASE -o DIR [--name NAME] [--float]: the rulebase as dependency-free C99
 // (export_c/export_c.hpp, docs/export-c.md). Writes DIR/NAME.h and DIR/NAME.c, each to a
 // temporary name first, renamed once both are complete.
-#include <CLI/CLI.hpp>
+#include <CLI/App.hpp>
 
 #include <filesystem>
 #include <iostream>
