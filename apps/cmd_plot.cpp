@@ -5,7 +5,10 @@
 //       like Fig. 6 of Rodic & Mester (2013);
 //   fuzzynav plot surface RULEBASE IN1 IN2 OUT [--fix name=value ...] -o FILE.svg
 //       the control surface OUT(IN1, IN2) as a colour map with contour lines, the other inputs
-//       fixed at the given values or at their range midpoints, like MATLAB's gensurf.
+//       fixed at the given values or at their range midpoints, like MATLAB's gensurf;
+//   fuzzynav plot scenario SCENARIO [--vehicle FILE] -o FILE.svg
+//       a scenario before it is run: walls, obstacles, zones, start (with the robot's footprint),
+//       target, its sectors, and the optimal path (stored, or computed as bench computes it).
 //
 // Memberships come from the engine's own fuzzy::membership, surfaces from the compiled engine
 // (a fresh state per point). The SVG is written through sim::write_file_atomic, so a failed run
@@ -15,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -28,8 +32,14 @@
 #include "dsl/diagnostic.hpp"
 #include "fuzzy_engine/engine.hpp"
 #include "fuzzy_engine/membership.hpp"
+#include "report/html_report.hpp"
+#include "report/map.hpp"
 #include "report/plot.hpp"
+#include "sim/generate_world.hpp"
 #include "sim/output.hpp"
+#include "sim/run.hpp"
+#include "sim/scenario.hpp"
+#include "vehicle/params_json.hpp"
 
 namespace fuzzynav::app {
 namespace {
@@ -285,11 +295,70 @@ int run_plot(const PlotOptions& options, bool surface) {
   }
 }
 
+struct ScenarioPlotOptions {
+  std::string scenario;
+  std::string vehicle;
+  std::string output;
+};
+
+// plot scenario: the map a run's report would draw, before the run.
+int plot_scenario(const ScenarioPlotOptions& o) {
+  sim::ScenarioLoad load = sim::load_scenario(o.scenario);
+  std::cerr << dsl::format(load.diagnostics);
+  if (!load.scenario) return kFailure;
+  const sim::Scenario& scenario = *load.scenario;
+  vehicle::Params params = vehicle::table_a1();
+  const std::string vehicle_file = o.vehicle.empty() ? scenario.vehicle : o.vehicle;
+  if (!vehicle_file.empty()) {
+    const vehicle::ParamsLoad vehicle = vehicle::load_params_file(vehicle_file);
+    std::cerr << dsl::format(vehicle.diagnostics);
+    if (!vehicle.ok()) return kFailure;
+    params = *vehicle.params;
+  }
+  const sim::Footprint footprint = sim::footprint_of(params);
+  std::vector<report::MapTrace> traces;
+  // The sectors of metadata.sectors (the paper's A, B, C) as thin dotted boxes.
+  const std::vector<std::string> sector_colours{"#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22"};
+  std::size_t k = 0;
+  for (const sim::Region& r : sim::regions_from_metadata(scenario)) {
+    const sim::Bounds& b = r.box;
+    traces.push_back(
+        {"sector " + r.name,
+         sector_colours[k++ % sector_colours.size()],
+         {{b.min.x, b.min.y}, {b.max.x, b.min.y}, {b.max.x, b.max.y}, {b.min.x, b.max.y}, {b.min.x, b.min.y}},
+         1.0,
+         true});
+  }
+  std::string title = scenario.name.empty() ? o.scenario : scenario.name;
+  const std::optional<sim::OptimalPath> path = sim::optimal_path(scenario, footprint);
+  const std::optional<double> stored = sim::stored_optimal_path_length(scenario);
+  if (path) {
+    traces.push_back({"optimal path", "#2ca02c", path->points, 1.5, true});
+    title += ": optimal path " + report::format_number(stored.value_or(path->length_m), 2) + " m";
+  } else {
+    std::cerr
+        << o.scenario
+        << ": warning: the robot has no path from the start to the target (with its footprint's bounding "
+           "radius on a 5 cm grid, docs/benchmarks.md): drawn without one\n";
+    title += ": no path from the start to the target";
+  }
+  report::MapOptions options;
+  options.title = title;
+  options.footprint = footprint;
+  write_output(o.output, report::map_svg(scenario, traces, options));  // "-": stdout
+  if (o.output != "-") std::printf("wrote %s\n", o.output.c_str());
+  return kSuccess;
+}
+
 const CommandRegistration registration{Command{
-    "plot", "Plot a rulebase as SVG: membership functions (plot mf) or a control surface (plot surface)", 30,
-    [](CLI::App& sub) -> Runner {
+    "plot",
+    "Plot as SVG: a rulebase's membership functions (plot mf), a control surface (plot surface), a scenario "
+    "(plot "
+    "scenario)",
+    30, [](CLI::App& sub) -> Runner {
       auto mf_options = std::make_shared<PlotOptions>();
       auto surface_options = std::make_shared<PlotOptions>();
+      auto scenario_options = std::make_shared<ScenarioPlotOptions>();
       sub.require_subcommand(1);
       CLI::App* mf = sub.add_subcommand(
           "mf", "Every term of each variable (all variables if none is named), like Fig. 6");
@@ -313,11 +382,22 @@ const CommandRegistration registration{Command{
       add_output_option(*surface, surface_options->output, "SVG file to write (- for stdout)")->required();
       surface->add_option("--grid", surface_options->grid, "Points per axis, 2 to 500 (default 61)")
           ->check(whole_number());
+      CLI::App* scenario = sub.add_subcommand(
+          "scenario",
+          "A scenario's map before it is run: walls, obstacles, zones, start, target, optimal path");
+      scenario
+          ->add_option("SCENARIO", scenario_options->scenario,
+                       "Scenario file (JSON, docs/scenario-format.md)")
+          ->required();
+      scenario->add_option("--vehicle", scenario_options->vehicle,
+                           "Vehicle file for the footprint (default: the scenario's, else Table A1)");
+      add_output_option(*scenario, scenario_options->output, "SVG file to write (- for stdout)")->required();
       sub.footer(
           "Exit status: 0 written, 1 invalid input (e.g. an unknown variable) or an unwritable file, 2 usage "
           "error.");
-      return [mf, mf_options, surface_options] {
+      return [mf, mf_options, surface_options, scenario, scenario_options] {
         if (mf->parsed()) return run_plot(*mf_options, false);
+        if (scenario->parsed()) return plot_scenario(*scenario_options);
         surface_options->variables = {surface_options->in1, surface_options->in2, surface_options->out};
         return run_plot(*surface_options, true);
       };
