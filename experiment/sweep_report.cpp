@@ -122,7 +122,8 @@ report::LineStyle style_of(const SweepPlan& plan, const SeriesKey& key) {
 // Charts of `value(records)` against the first option, one per value of the second option.
 template <typename Value>
 std::string metric_figure(const SweepPlan& plan, const std::vector<Keyed>& runs, const std::string& title,
-                          const std::string& y_label, const std::string& unit, Value value) {
+                          const std::string& y_label, const std::string& unit, Value value,
+                          const std::vector<report::Marker>& y_markers = {}) {
   const SweepOption& first = plan.options.front();
   const std::size_t panels = plan.options.size() > 1 ? plan.options[1].list.values.size() : 1;
   const bool several_mu = plan.mu.size() > 1;
@@ -150,6 +151,7 @@ std::string metric_figure(const SweepPlan& plan, const std::vector<Keyed>& runs,
       chart.x = {first.label(), "", std::nullopt};
       chart.x.log = first.list.log;
       chart.y = {y_label, unit, std::nullopt};
+      chart.y_markers = y_markers;
       std::size_t index = 0;
       for (const auto& [key, points] : series) {
         report::Series s;
@@ -157,8 +159,18 @@ std::string metric_figure(const SweepPlan& plan, const std::vector<Keyed>& runs,
         s.color = colour_of(key, index++);
         s.style = style_of(plan, key);
         s.width = 1.8;
-        for (const auto& [i, v] : points) s.points.push_back({std::get<double>(first.list.values[i]), v});
-        std::sort(s.points.begin(), s.points.end());
+        // Every value of the first option in order; a point without a value (a run that did not
+        // reach the goal, for trip times) breaks the line, so no line bridges a gap.
+        std::vector<std::size_t> order(first.list.values.size());
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+          return std::get<double>(first.list.values[x]) < std::get<double>(first.list.values[y]);
+        });
+        for (const std::size_t i : order) {
+          const auto found = points.find(i);
+          s.points.push_back(
+              {std::get<double>(first.list.values[i]), found == points.end() ? std::nan("") : found->second});
+        }
         chart.series.push_back(std::move(s));
       }
       lines.push_back(std::move(chart));
@@ -268,9 +280,10 @@ void write_sweep_outputs(const fs::path& directory, const SweepPlan& plan,
     std::vector<Keyed> ratio;
     for (const auto& [key, t] : trips)
       ratio.push_back({key.first, "dynamic / kinematic", key.second, t.second / t.first});
-    const std::string svg =
-        metric_figure(plan, ratio, "Trip time, dynamic / kinematic", "trip time ratio D / K", "",
-                      [](const Keyed& k) { return k.record.get<double>(); });
+    const std::string svg = metric_figure(
+        plan, ratio, "Trip time, dynamic / kinematic", "trip time ratio D / K", "",
+        [](const Keyed& k) { return k.record.get<double>(); },
+        {{1.0, "equal trip times", "#777777"}, {39.0 / 46.0, "paper, Sec. 5: 39 s / 46 s", "#2ca02c"}});
     html.add_heading("Trip-time ratio, dynamic / kinematic");
     html.add_figure(
         svg,

@@ -75,6 +75,9 @@ fuzzynav_fuzz_target(eval_csv DICT dict/eval_csv.dict MAX_LEN 4096
   SOURCES fuzz_eval_csv.cpp ${PROJECT_SOURCE_DIR}/apps/command.cpp ${PROJECT_SOURCE_DIR}/apps/cli_options.cpp
   LIBS CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::FUZZYLITE fuzzynav::experiment
   SEEDS fuzz/seeds/eval_csv/* rulebases/*.csv)
+fuzzynav_fuzz_target(sweep_option SOURCES fuzz_sweep_option.cpp DICT dict/sweep_option.dict MAX_LEN 2048
+  LIBS fuzzynav::experiment
+  SEEDS fuzz/seeds/sweep_option/*)
 fuzzynav_fuzz_target(suite SOURCES fuzz_suite.cpp DICT dict/suite.dict MAX_LEN 16384
   LIBS fuzzynav::sim
   SEEDS scenarios/suites/*.json)
