@@ -99,7 +99,10 @@ const CommandRegistration registration{Command{
       add_number_list_option(
           sub, "--mu", o->mu,
           "Floor friction values in " + mu_range_text() + ", comma-separated (default: the suite's)");
-      sub.add_option("--rulebase", o->inputs.rulebase, "Rulebase file (default: the suite's)");
+      sub.add_option("--rulebase", o->inputs.rulebase,
+                     "Rulebase file (default: the navigator's given by --navigator, else the suite's)");
+      sub.add_option("--navigator", o->inputs.navigator,
+                     "Navigator file (docs/navigation.md; default: the suite's, else the paper's)");
       sub.add_option("--vehicle", o->inputs.vehicle, "Vehicle file (default: the suite's, else Table A1)");
       sub.add_option("--engine", o->inputs.engine, "Fuzzy engine: native (default) or fuzzylite");
       sub.add_option("--integrator", o->inputs.integrator, integrator_help() + " (default: each world's)");

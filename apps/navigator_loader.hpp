@@ -6,7 +6,9 @@
 #include "apps/rulebase_loader.hpp"
 
 namespace fuzzynav::app {
+using experiment::choose_rulebase;
 using experiment::load_navigator;
 using experiment::LoadedNavigator;
 using experiment::NavigatorSources;
+using experiment::read_navigator_or_report;
 }  // namespace fuzzynav::app

@@ -156,6 +156,7 @@ RunInputs BenchManifest::run_inputs() const {
   RunInputs inputs;
   inputs.rulebase = rulebase_path;
   if (vehicle_given) inputs.vehicle = vehicle_path;
+  if (navigator_given) inputs.navigator = navigator_path;
   inputs.engine = engine;
   inputs.integrator = integrator;
   return inputs;
@@ -172,6 +173,9 @@ BenchManifest make_manifest(const BenchInputs& inputs, const std::vector<std::st
   m.rulebase_path = inputs.rulebase.path;
   m.vehicle_path = inputs.vehicle_path;
   m.vehicle_given = !inputs.given.vehicle.empty();
+  m.navigator_path = inputs.navigator_path;
+  m.navigator_name = inputs.navigation ? inputs.navigation->spec.name : std::string();
+  m.navigator_given = !inputs.given.navigator.empty();
   m.engine = std::string(sim::name_of(inputs.context.engine));
   m.controllers = controllers;
   m.mu = mu;
@@ -189,6 +193,9 @@ std::string manifest_json(const BenchManifest& m) {
   j["rulebase"] = m.rulebase_path;
   j["vehicle"] = m.vehicle_path.empty() ? Json(nullptr) : Json(m.vehicle_path);
   j["vehicle_given"] = m.vehicle_given;
+  j["navigator"] = m.navigator_path.empty() ? Json(nullptr) : Json(m.navigator_path);
+  j["navigator_name"] = m.navigator_name;
+  j["navigator_given"] = m.navigator_given;
   j["engine"] = m.engine;
   j["controllers"] = m.controllers;
   j["mu"] = m.mu;
@@ -237,6 +244,11 @@ std::optional<BenchManifest> read_manifest(const fs::path& directory, std::strin
     if (j.contains("vehicle") && !j.at("vehicle").is_null())
       m.vehicle_path = j.at("vehicle").get<std::string>();
     if (j.contains("vehicle_given")) m.vehicle_given = j.at("vehicle_given").get<bool>();
+    // Absent before navigator files: the paper's navigator.
+    if (j.contains("navigator") && !j.at("navigator").is_null())
+      m.navigator_path = j.at("navigator").get<std::string>();
+    if (j.contains("navigator_name")) m.navigator_name = j.at("navigator_name").get<std::string>();
+    if (j.contains("navigator_given")) m.navigator_given = j.at("navigator_given").get<bool>();
     if (j.contains("merged_from")) m.merged_from = j.at("merged_from").get<std::vector<std::string>>();
   } catch (const std::exception& e) {
     // nlohmann's "[json.exception.out_of_range.403] " prefix is for programmers, not users.

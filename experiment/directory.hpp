@@ -64,10 +64,13 @@ struct BenchManifest {
   std::string suite_path;
   std::string suite_name;
   std::string suite_fingerprint;   // of the suite file's text
-  std::string inputs_fingerprint;  // of the rulebase, vehicle, engine and nominal speed
+  std::string inputs_fingerprint;  // of the rulebase, vehicle, engine, navigator and nominal speed
   std::string rulebase_path;
   std::string vehicle_path;    // the vehicle file used; empty: Table A1
   bool vehicle_given = false;  // --vehicle (else the suite's own)
+  std::string navigator_path;  // the navigator file used; empty: the paper's, built in
+  std::string navigator_name;
+  bool navigator_given = false;  // --navigator (else the suite's own)
   std::string engine;
   std::vector<std::string> controllers;
   std::vector<double> mu;
