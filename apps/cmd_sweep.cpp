@@ -107,7 +107,10 @@ const CommandRegistration registration{Command{
       sub.add_option("--mu", o->mu,
                      "Floor friction values in " + mu_range_text() +
                          " (LIST: v1,v2 or A:B:N[:log]; default: each point's own floor)");
-      sub.add_option("--rulebase", o->inputs.rulebase, "Rulebase file (default: the scenario's)");
+      sub.add_option("--rulebase", o->inputs.rulebase,
+                     "Rulebase file (default: the navigator's given by --navigator, else the scenario's)");
+      sub.add_option("--navigator", o->inputs.navigator,
+                     "Navigator file (docs/navigation.md; default: the scenario's, else the paper's)");
       sub.add_option("--vehicle", o->inputs.vehicle, "Vehicle file (default: the scenario's, else Table A1)");
       sub.add_option("--engine", o->inputs.engine,
                      "Fuzzy engine: native or fuzzylite (default: the scenario's)");

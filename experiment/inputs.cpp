@@ -43,6 +43,35 @@ BatchContext make_context(const vehicle::Params& vehicle, const fuzzy::Evaluator
   return c;
 }
 
+bool resolve_run_inputs(sim::Scenario& scenario, const RunInputs& o, std::ostream& err,
+                        bool* rulebase_from_navigator) {
+  for (const auto& [name, kind] : sim::engine_names())
+    if (name == o.engine) scenario.engine = kind;
+  for (const auto& [name, kind] : sim::integrator_names())
+    if (name == o.integrator) scenario.timing.integrator = kind;
+  // The navigator and the rulebase (docs/navigation.md: a flag beats a file, a rulebase beats a
+  // navigator's rulebase).
+  std::optional<nav::NavigatorSpec> flag_navigator, file_navigator;
+  if (!o.navigator.empty()) {
+    flag_navigator = read_navigator_or_report(o.navigator, err);
+    if (!flag_navigator) return false;
+    scenario.navigator = absolute(o.navigator);
+  } else if (!scenario.navigator.empty() && scenario.rulebase.empty() && o.rulebase.empty()) {
+    file_navigator = read_navigator_or_report(scenario.navigator, err);
+    if (!file_navigator) return false;
+  }
+  const std::string file_rulebase = scenario.rulebase;
+  scenario.rulebase = choose_rulebase(absolute(o.rulebase), flag_navigator ? &*flag_navigator : nullptr,
+                                      scenario.rulebase, file_navigator ? &*file_navigator : nullptr);
+  if (rulebase_from_navigator)
+    *rulebase_from_navigator =
+        o.rulebase.empty() &&
+        ((flag_navigator && !flag_navigator->rulebase.empty()) ||
+         (file_rulebase.empty() && file_navigator && !file_navigator->rulebase.empty()));
+  if (!o.vehicle.empty()) scenario.vehicle = absolute(o.vehicle);
+  return true;
+}
+
 void apply_integrator(sim::SuiteWorlds& worlds, const BenchInputs& inputs) {
   if (!inputs.integrator) return;
   for (sim::SuiteWorld& world : worlds.worlds) world.scenario.timing.integrator = *inputs.integrator;

@@ -68,6 +68,15 @@ struct BenchInputs {
 std::unique_ptr<BenchInputs> load_bench_inputs(const std::string& suite_path, const RunInputs& given,
                                                std::ostream& err);
 
+// A scenario with the run inputs applied, as `fuzzynav run` resolves it (what --dump-scenario
+// prints): `inputs.engine`, `integrator`, `vehicle` and `navigator` replace the scenario's, and
+// the rulebase is chosen by choose_rulebase (`inputs.rulebase`, the given navigator's, the
+// scenario's, the scenario navigator's). False after printing why to `err` (a navigator file
+// that does not read). `rulebase_from_navigator`, when given, says whether the chosen rulebase is
+// the navigator's (a sweep that edits the navigator's rulebase follows it).
+bool resolve_run_inputs(sim::Scenario& scenario, const RunInputs& inputs, std::ostream& err,
+                        bool* rulebase_from_navigator = nullptr);
+
 // The worlds as the bench runs them: with inputs.integrator applied.
 void apply_integrator(sim::SuiteWorlds& worlds, const BenchInputs& inputs);
 

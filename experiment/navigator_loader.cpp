@@ -36,7 +36,10 @@ std::optional<LoadedNavigator> load_navigator(const NavigatorSources& sources, s
   }
 
   nav::NavigatorSpec spec = nav::paper_navigator();
-  if (!sources.navigator.empty()) {
+  if (sources.spec) {
+    spec = *sources.spec;
+    n.navigator_path = sources.navigator;
+  } else if (!sources.navigator.empty()) {
     std::optional<nav::NavigatorSpec> read = read_navigator_or_report(sources.navigator, err);
     if (!read) return std::nullopt;
     spec = std::move(*read);
@@ -57,7 +60,7 @@ std::optional<LoadedNavigator> load_navigator(const NavigatorSources& sources, s
   n.rulebase = std::move(*rulebase);
   nav::NavigatorBind bound = nav::bind_navigator(spec, *n.rulebase.model, n.rulebase.path);
   if (!bound.navigator) {
-    if (sources.navigator.empty()) {
+    if (sources.navigator.empty() && !sources.spec) {
       // The built-in navigator has no file to point into: one message naming what it needs.
       auto names = [](const auto& variables) {
         std::string list;

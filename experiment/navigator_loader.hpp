@@ -24,6 +24,9 @@ struct NavigatorSources {
   std::string rulebase;     // rulebase file; empty: the navigator's (none is an error naming `origin`)
   std::string navigator;    // navigator file; empty: the paper's navigator (built in)
   std::string engine;       // "native" or "fuzzylite"; empty: native
+  // A navigator already read (a sweep point's edited document): used instead of reading
+  // `navigator` (which then only names it).
+  const nav::NavigatorSpec* spec = nullptr;
 };
 
 struct LoadedNavigator {

@@ -65,7 +65,7 @@ const char* document_name(SweepDocument document) {
     case SweepDocument::Vehicle:
       return "the vehicle file";
     case SweepDocument::Navigator:
-      return "the navigator file";
+      return "the resolved navigator (fuzzynav run --dump-navigator)";
     case SweepDocument::Scenario:
       break;
   }
@@ -222,10 +222,6 @@ std::optional<SweepPlan> plan_sweep(const SweepRequest& q, std::ostream& err) {
   check_sweep_options(q.options);
   for (const SweepOption& option : q.options)
     for (const SweepPointer& p : option.pointers) {
-      if (p.document == SweepDocument::Navigator)
-        throw UsageError(option.flag() + " " + p.text() +
-                         ": navigator: pointers point into a navigator file, which this version of fuzzynav "
-                         "does not read yet (they come with --navigator)");
       if (p.document == SweepDocument::Scenario && !q.mu.empty() &&
           (p.pointer == "/ground/mu" || p.pointer.rfind("/ground/mu/", 0) == 0 || p.pointer == "/ground"))
         throw UsageError(option.flag() + " " + p.text() +
@@ -252,19 +248,17 @@ std::optional<SweepPlan> plan_sweep(const SweepRequest& q, std::ostream& err) {
   if (!load.scenario) return std::nullopt;
   plan.scenario_text = file_bytes(q.scenario);
   sim::Scenario base = std::move(*load.scenario);
-  if (!q.inputs.rulebase.empty()) base.rulebase = absolute(q.inputs.rulebase);
-  if (!q.inputs.vehicle.empty()) base.vehicle = absolute(q.inputs.vehicle);
-  for (const auto& [name, kind] : sim::engine_names())
-    if (name == q.inputs.engine) base.engine = kind;
-  for (const auto& [name, kind] : sim::integrator_names())
-    if (name == q.inputs.integrator) base.timing.integrator = kind;
+  bool rulebase_from_navigator = false;  // then a point's edited navigator brings its rulebase
+  if (!resolve_run_inputs(base, q.inputs, err, &rulebase_from_navigator)) return std::nullopt;
   const Json base_json = Json::parse(sim::to_json_text(base));
   const bool scenario_swept = touches(q.options, SweepDocument::Scenario);
   const bool vehicle_swept = touches(q.options, SweepDocument::Vehicle);
+  const bool navigator_swept = touches(q.options, SweepDocument::Navigator);
 
   // Files read once: vehicle documents by path, navigators by rulebase and engine, optimal
   // paths by geometry.
   std::map<std::string, Json> vehicle_documents;
+  std::map<std::string, Json> navigator_documents;  // the resolved navigator (every default) by file
   std::map<std::string, std::shared_ptr<const vehicle::Params>> vehicles;  // by the file's text
   std::map<std::string, std::shared_ptr<const SweepNavigator>> navigators;
   std::map<std::string, std::pair<std::vector<sim::Vec2>, double>> optimal_paths;
@@ -329,10 +323,47 @@ std::optional<SweepPlan> plan_sweep(const SweepRequest& q, std::ostream& err) {
         for (const SweepPointer& p : q.options[o].pointers)
           if (p.document == SweepDocument::Vehicle)
             apply(vehicle_document, q.options[o], p, point.values[o], where);
+    // The navigator of the point: the resolved navigator file (or the paper's, built in) with the
+    // navigator pointers set, read back through the navigator reader.
+    Json navigator_document;
+    std::optional<nav::NavigatorSpec> navigator_spec;
+    if (navigator_swept) {
+      auto it = navigator_documents.find(scenario.navigator);
+      if (it == navigator_documents.end()) {
+        nav::NavigatorSpec spec = nav::paper_navigator();
+        if (!scenario.navigator.empty()) {
+          std::optional<nav::NavigatorSpec> read = read_navigator_or_report(scenario.navigator, err);
+          if (!read) return std::nullopt;
+          spec = std::move(*read);
+        }
+        it = navigator_documents.emplace(scenario.navigator, Json::parse(nav::to_json_text(spec))).first;
+      }
+      navigator_document = it->second;
+      for (std::size_t o = 0; o < q.options.size(); ++o)
+        for (const SweepPointer& p : q.options[o].pointers)
+          if (p.document == SweepDocument::Navigator)
+            apply(navigator_document, q.options[o], p, point.values[o], where);
+      const std::string name =
+          scenario.navigator.empty() ? std::string("the paper's navigator (built in)") : scenario.navigator;
+      nav::NavigatorLoad parsed = nav::parse_navigator(navigator_document.dump(2), name);
+      if (!parsed.ok()) {
+        std::string path;
+        const std::string message = first_error(parsed.diagnostics, &path);
+        const std::string who = responsible(q.options, SweepDocument::Navigator, path);
+        throw UsageError((who.empty() ? std::string("the sweep") : who) + ":" + where + " the navigator (" +
+                         name + ") is refused: " + message);
+      }
+      navigator_spec = std::move(*parsed.spec);
+      // A rulebase that came from the navigator follows the edited navigator's.
+      if (rulebase_from_navigator && scenario.rulebase == base.rulebase && !navigator_spec->rulebase.empty())
+        scenario.rulebase = navigator_spec->rulebase;
+    }
     // Every pointer with the value it got, in the order of the options.
     for (std::size_t o = 0; o < q.options.size(); ++o)
       for (const SweepPointer& p : q.options[o].pointers) {
-        const Json& got = (p.document == SweepDocument::Vehicle ? vehicle_document : document)
+        const Json& got = (p.document == SweepDocument::Vehicle     ? vehicle_document
+                           : p.document == SweepDocument::Navigator ? navigator_document
+                                                                    : document)
                               .at(Json::json_pointer(p.pointer));
         point.parameters.emplace_back(p.text(), got.is_number()    ? SweepValue(got.get<double>())
                                                 : got.is_boolean() ? SweepValue(got.get<bool>())
@@ -362,18 +393,19 @@ std::optional<SweepPlan> plan_sweep(const SweepRequest& q, std::ostream& err) {
     }
     point.vehicle = vehicle_it->second;
 
-    // The navigator: the point's rulebase and engine, compiled once.
+    // The navigator: the point's navigator, rulebase and engine, compiled once.
     const std::string navigator_key =
-        scenario.rulebase + "|" + scenario.navigator + "|" + std::string(sim::name_of(scenario.engine));
+        scenario.rulebase + "|" + (navigator_spec ? nav::to_json_text(*navigator_spec) : scenario.navigator) +
+        "|" + std::string(sim::name_of(scenario.engine));
     auto navigator_it = navigators.find(navigator_key);
     if (navigator_it == navigators.end()) {
       auto navigator = std::make_shared<SweepNavigator>();
       navigator->rulebase_path = scenario.rulebase;
       navigator->engine = scenario.engine;
-      std::optional<LoadedNavigator> loaded =
-          load_navigator({q.scenario, "scenario", "", scenario.rulebase, scenario.navigator,
-                          std::string(sim::name_of(scenario.engine))},
-                         err);
+      std::optional<LoadedNavigator> loaded = load_navigator(
+          {q.scenario, "scenario", "", scenario.rulebase, scenario.navigator,
+           std::string(sim::name_of(scenario.engine)), navigator_spec ? &*navigator_spec : nullptr},
+          err);
       if (!loaded) return std::nullopt;
       navigator->loaded = std::move(*loaded);
       navigator->rulebase_bytes = file_bytes(navigator->loaded.rulebase.path);
@@ -476,6 +508,7 @@ std::string sweep_manifest_json(const SweepRequest& q, const SweepPlan& plan) {
   j["vehicle"] = or_null(absolute(q.inputs.vehicle));
   j["engine"] = or_null(q.inputs.engine);
   j["integrator"] = or_null(q.inputs.integrator);
+  j["navigator"] = or_null(absolute(q.inputs.navigator));
   j["points"] = plan.points.size();
   j["runs"] = plan.runs.size();
   return j.dump(2) + "\n";
@@ -522,6 +555,7 @@ std::optional<SweepRequest> read_sweep_manifest(const fs::path& directory, std::
     q.inputs.vehicle = text("vehicle");
     q.inputs.engine = text("engine");
     q.inputs.integrator = text("integrator");
+    q.inputs.navigator = text("navigator");
   } catch (const UsageError& e) {
     error = file.string() + ": error: not a sweep manifest (" + e.what() + ")";
     return std::nullopt;
