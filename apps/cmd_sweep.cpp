@@ -1,5 +1,5 @@
 // fuzzynav sweep SCENARIO (--set POINTERS=LIST | --scale POINTERS=LIST)... --out DIR: a metric's
-// dependence on any parameter of the scenario or the vehicle file, over the grid the options
+// dependence on any parameter of the scenario, the vehicle file or the navigator, over the grid the options
 // span (docs/benchmarks.md, "Sweeps"). The sweep itself is experiment::run_sweep.
 #include <CLI/CLI.hpp>
 
@@ -88,12 +88,15 @@ const CommandRegistration registration{Command{
     [](CLI::App& sub) -> Runner {
       auto o = std::make_shared<SweepOptions>();
       sub.add_option("scenario", o->scenario, "Scenario file (JSON, docs/scenario-format.md)")->required();
-      auto* set = sub.add_option("--set",
-                                 "POINTERS=LIST: give the pointers (comma-separated JSON pointers into "
-                                 "the resolved scenario, or vehicle:/...) each value of LIST "
-                                 "(v1,v2,... or A:B:N or A:B:N:log); repeatable")
-                      ->type_name("POINTERS=LIST")
-                      ->expected(1);
+      auto* set =
+          sub.add_option(
+                 "--set",
+                 "POINTERS=LIST: give the pointers (comma-separated JSON pointers into "
+                 "the resolved scenario, or vehicle:/... into the vehicle file, navigator:/... into the "
+                 "resolved navigator) each value of LIST "
+                 "(v1,v2,... or A:B:N or A:B:N:log); repeatable")
+              ->type_name("POINTERS=LIST")
+              ->expected(1);
       auto* scale = sub.add_option("--scale",
                                    "POINTERS=LIST: multiply each pointer's own value by each factor of "
                                    "LIST; repeatable (options span a grid)")

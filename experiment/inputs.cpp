@@ -43,8 +43,20 @@ BatchContext make_context(const vehicle::Params& vehicle, const fuzzy::Evaluator
   return c;
 }
 
+std::string RulebaseChoice::with(const nav::NavigatorSpec& navigator) const {
+  return choose_rulebase(rulebase_flag, navigator_flag ? &navigator : nullptr, scenario_rulebase,
+                         navigator_flag ? nullptr : &navigator);
+}
+
+std::string RulebaseChoice::overridden_by(const nav::NavigatorSpec& navigator) const {
+  if (navigator.rulebase.empty()) return {};
+  if (!rulebase_flag.empty()) return "--rulebase " + rulebase_flag;
+  if (!navigator_flag && !scenario_rulebase.empty()) return "the scenario's rulebase " + scenario_rulebase;
+  return {};
+}
+
 bool resolve_run_inputs(sim::Scenario& scenario, const RunInputs& o, std::ostream& err,
-                        bool* rulebase_from_navigator) {
+                        RulebaseChoice* choice) {
   for (const auto& [name, kind] : sim::engine_names())
     if (name == o.engine) scenario.engine = kind;
   for (const auto& [name, kind] : sim::integrator_names())
@@ -60,14 +72,9 @@ bool resolve_run_inputs(sim::Scenario& scenario, const RunInputs& o, std::ostrea
     file_navigator = read_navigator_or_report(scenario.navigator, err);
     if (!file_navigator) return false;
   }
-  const std::string file_rulebase = scenario.rulebase;
+  if (choice) *choice = RulebaseChoice{absolute(o.rulebase), flag_navigator.has_value(), scenario.rulebase};
   scenario.rulebase = choose_rulebase(absolute(o.rulebase), flag_navigator ? &*flag_navigator : nullptr,
                                       scenario.rulebase, file_navigator ? &*file_navigator : nullptr);
-  if (rulebase_from_navigator)
-    *rulebase_from_navigator =
-        o.rulebase.empty() &&
-        ((flag_navigator && !flag_navigator->rulebase.empty()) ||
-         (file_rulebase.empty() && file_navigator && !file_navigator->rulebase.empty()));
   if (!o.vehicle.empty()) scenario.vehicle = absolute(o.vehicle);
   return true;
 }

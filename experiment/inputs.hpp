@@ -11,6 +11,7 @@
 #include "experiment/rulebase_loader.hpp"
 #include "experiment/runner.hpp"
 #include "fuzzy_engine/evaluator.hpp"
+#include "nav/navigator.hpp"
 #include "sim/suite.hpp"
 #include "vehicle/params.hpp"
 
@@ -68,14 +69,29 @@ struct BenchInputs {
 std::unique_ptr<BenchInputs> load_bench_inputs(const std::string& suite_path, const RunInputs& given,
                                                std::ostream& err);
 
+// How the rulebase of a resolved scenario was chosen (docs/navigation.md: `--rulebase`, then the
+// rulebase of a navigator given by `--navigator`, then the scenario's, then the scenario
+// navigator's), so that a caller that edits the navigator (a sweep's navigator: pointers) can
+// choose again with the edited one, as `fuzzynav run` would with the edited file.
+struct RulebaseChoice {
+  std::string rulebase_flag;      // --rulebase, absolute; empty: none
+  bool navigator_flag = false;    // the navigator came from --navigator
+  std::string scenario_rulebase;  // the scenario file's own `rulebase` (resolved path); empty: none
+
+  // The rulebase a run with `navigator` in place of the resolved one uses.
+  std::string with(const nav::NavigatorSpec& navigator) const;
+  // Why `navigator`'s own rulebase is not the run's ("" when it is, or when it names none):
+  // "--rulebase X" or "the scenario's rulebase X", which come first.
+  std::string overridden_by(const nav::NavigatorSpec& navigator) const;
+};
+
 // A scenario with the run inputs applied, as `fuzzynav run` resolves it (what --dump-scenario
 // prints): `inputs.engine`, `integrator`, `vehicle` and `navigator` replace the scenario's, and
 // the rulebase is chosen by choose_rulebase (`inputs.rulebase`, the given navigator's, the
 // scenario's, the scenario navigator's). False after printing why to `err` (a navigator file
-// that does not read). `rulebase_from_navigator`, when given, says whether the chosen rulebase is
-// the navigator's (a sweep that edits the navigator's rulebase follows it).
+// that does not read). `choice`, when given, receives how the rulebase was chosen.
 bool resolve_run_inputs(sim::Scenario& scenario, const RunInputs& inputs, std::ostream& err,
-                        bool* rulebase_from_navigator = nullptr);
+                        RulebaseChoice* choice = nullptr);
 
 // The worlds as the bench runs them: with inputs.integrator applied.
 void apply_integrator(sim::SuiteWorlds& worlds, const BenchInputs& inputs);

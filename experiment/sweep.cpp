@@ -222,6 +222,12 @@ std::optional<SweepPlan> plan_sweep(const SweepRequest& q, std::ostream& err) {
   check_sweep_options(q.options);
   for (const SweepOption& option : q.options)
     for (const SweepPointer& p : option.pointers) {
+      if (p.document == SweepDocument::Navigator && p.pointer == "/rulebase")
+        for (const SweepOption& other : q.options)
+          for (const SweepPointer& r : other.pointers)
+            if (r.document == SweepDocument::Scenario && r.pointer == "/rulebase")
+              throw UsageError(option.flag() + " " + p.text() + " and " + other.flag() + " " + r.text() +
+                               " both set the run's rulebase: give one of them");
       if (p.document == SweepDocument::Scenario && !q.mu.empty() &&
           (p.pointer == "/ground/mu" || p.pointer.rfind("/ground/mu/", 0) == 0 || p.pointer == "/ground"))
         throw UsageError(option.flag() + " " + p.text() +
@@ -248,8 +254,8 @@ std::optional<SweepPlan> plan_sweep(const SweepRequest& q, std::ostream& err) {
   if (!load.scenario) return std::nullopt;
   plan.scenario_text = file_bytes(q.scenario);
   sim::Scenario base = std::move(*load.scenario);
-  bool rulebase_from_navigator = false;  // then a point's edited navigator brings its rulebase
-  if (!resolve_run_inputs(base, q.inputs, err, &rulebase_from_navigator)) return std::nullopt;
+  RulebaseChoice rulebase_choice;  // to choose again with a point's edited navigator
+  if (!resolve_run_inputs(base, q.inputs, err, &rulebase_choice)) return std::nullopt;
   const Json base_json = Json::parse(sim::to_json_text(base));
   const bool scenario_swept = touches(q.options, SweepDocument::Scenario);
   const bool vehicle_swept = touches(q.options, SweepDocument::Vehicle);
@@ -324,7 +330,9 @@ std::optional<SweepPlan> plan_sweep(const SweepRequest& q, std::ostream& err) {
           if (p.document == SweepDocument::Vehicle)
             apply(vehicle_document, q.options[o], p, point.values[o], where);
     // The navigator of the point: the resolved navigator file (or the paper's, built in) with the
-    // navigator pointers set, read back through the navigator reader.
+    // navigator pointers set, read back through the navigator reader as `fuzzynav run` reads the
+    // edited file (relative paths against the file's folder). Its rulebase is chosen again by
+    // the precedence of docs/navigation.md, unless the point sets /rulebase itself.
     Json navigator_document;
     std::optional<nav::NavigatorSpec> navigator_spec;
     if (navigator_swept) {
@@ -345,7 +353,9 @@ std::optional<SweepPlan> plan_sweep(const SweepRequest& q, std::ostream& err) {
             apply(navigator_document, q.options[o], p, point.values[o], where);
       const std::string name =
           scenario.navigator.empty() ? std::string("the paper's navigator (built in)") : scenario.navigator;
-      nav::NavigatorLoad parsed = nav::parse_navigator(navigator_document.dump(2), name);
+      const fs::path folder =
+          scenario.navigator.empty() ? fs::path() : fs::path(scenario.navigator).parent_path();
+      nav::NavigatorLoad parsed = nav::parse_navigator(navigator_document.dump(2), name, folder);
       if (!parsed.ok()) {
         std::string path;
         const std::string message = first_error(parsed.diagnostics, &path);
@@ -354,9 +364,15 @@ std::optional<SweepPlan> plan_sweep(const SweepRequest& q, std::ostream& err) {
                          name + ") is refused: " + message);
       }
       navigator_spec = std::move(*parsed.spec);
-      // A rulebase that came from the navigator follows the edited navigator's.
-      if (rulebase_from_navigator && scenario.rulebase == base.rulebase && !navigator_spec->rulebase.empty())
-        scenario.rulebase = navigator_spec->rulebase;
+      const std::string rulebase_setter = responsible(q.options, SweepDocument::Navigator, "/rulebase");
+      if (!rulebase_setter.empty()) {
+        const std::string before = rulebase_choice.overridden_by(*navigator_spec);
+        if (!before.empty())
+          throw UsageError(
+              rulebase_setter + ": the run's rulebase is " + before +
+              ", which comes before a navigator's (docs/navigation.md): sweep /rulebase instead");
+      }
+      if (scenario.rulebase == base.rulebase) scenario.rulebase = rulebase_choice.with(*navigator_spec);
     }
     // Every pointer with the value it got, in the order of the options.
     for (std::size_t o = 0; o < q.options.size(); ++o)

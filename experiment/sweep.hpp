@@ -1,8 +1,8 @@
 // `fuzzynav sweep` as a library call (docs/benchmarks.md, "Sweeps"): one scenario, the grid
 // that --set / --scale options span over JSON pointers into the resolved scenario, the vehicle
-// file (and, once they exist, the navigator file), each point x controller x mu run as `fuzzynav
-// run` runs it, on threads, into DIR/runs.jsonl (locked, appended as runs end, resumable),
-// DIR/summary.csv and DIR/report.html.
+// file and the resolved navigator, each point x controller x mu run as `fuzzynav run` runs it,
+// on threads, into DIR/runs.jsonl (locked, appended as runs end, resumable), DIR/summary.csv
+// and DIR/report.html.
 #pragma once
 
 #include <cstddef>
@@ -28,7 +28,7 @@ struct SweepRequest {
   std::vector<std::string> controllers;  // empty: kinematic and dynamic
   std::vector<double> mu;                // empty: each point's own floor (no --mu)
   bool mu_log = false;                   // --mu given as A:B:N:log
-  RunInputs inputs;                      // --rulebase, --vehicle, --engine, --integrator
+  RunInputs inputs;                      // --rulebase, --navigator, --vehicle, --engine, --integrator
   unsigned jobs = 1;
   bool resume = false;
   std::filesystem::path out;
@@ -60,10 +60,11 @@ struct SweepPlan {
   std::string scenario_text;  // the file as read (its fingerprint)
 };
 
-// Plans a sweep: loads the scenario (with --rulebase, --vehicle, --engine, --integrator applied),
-// sets every pointer of every point and reads the files back through their readers, loads each
-// point's vehicle and rulebase. A pointer the file lacks, a value of the wrong type or one the
-// field's range refuses throws UsageError naming the pointer (and the point), before anything
+// Plans a sweep: loads the scenario (with --rulebase, --navigator, --vehicle, --engine,
+// --integrator applied), sets every pointer of every point and reads the documents back through
+// their readers, loads each point's vehicle, navigator and rulebase (a rulebase that comes from
+// the navigator follows a point's edited navigator:/rulebase). A pointer the file lacks, a value of the wrong
+// type or one the field's range refuses throws UsageError naming the pointer (and the point), before anything
 // runs; invalid files are reported to `err` (nullopt).
 std::optional<SweepPlan> plan_sweep(const SweepRequest& request, std::ostream& err);
 

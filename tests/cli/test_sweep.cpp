@@ -1,6 +1,7 @@
 // fuzzynav sweep, run as a user runs it: the issue's example (both tire stiffnesses scaled on the
-// paper's labyrinth), records that equal `fuzzynav run` with the same settings, --resume after a
-// kill, options in the order given, and usage errors before anything runs.
+// paper's labyrinth), records that equal `fuzzynav run` with the same settings (navigator:
+// pointers as an edited navigator file), --resume after a kill, options in the order given, and
+// usage errors before anything runs.
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
@@ -141,6 +142,73 @@ TEST_CASE("sweep: a record equals fuzzynav run with the same settings", "[cli][s
   check_record_is_run(records[2], run2);
 }
 
+TEST_CASE("sweep: a navigator: pointer gives the record of fuzzynav run with the edited navigator file",
+          "[cli][sweep]") {
+  const fs::path out = scratch("navigator");
+  const std::string sectors =
+      "navigator:/inputs/front/range,navigator:/inputs/frontLeft/range,navigator:/inputs/frontRight/"
+      "range=2,1.2";
+  const auto r = run_fuzzynav({"sweep", "scenarios/paper_s_bend_low_mu.json", "--navigator",
+                               "scenarios/navigators/eight_sectors.json", "--set", sectors, "--controllers",
+                               "dynamic", "--quiet", "-o", out.string()});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::vector<nlohmann::ordered_json> records = records_of(out);
+  REQUIRE(records.size() == 2);
+  CHECK(records[1]["parameters"]["navigator:/inputs/frontLeft/range"] == 1.2);
+  CHECK(records[1]["navigator"] == "eight_sectors");
+  // The front sectors' range changes the run (a shorter look ahead turns later).
+  CHECK(records[0]["trip_time_s"] != records[1]["trip_time_s"]);
+  // By hand: the navigator as the run resolves it, the three ranges edited, given to `run`.
+  const auto dump = run_fuzzynav({"run", "scenarios/paper_s_bend_low_mu.json", "--navigator",
+                                  "scenarios/navigators/eight_sectors.json", "--dump-navigator"});
+  REQUIRE(dump.exit_code == 0);
+  auto navigator = nlohmann::ordered_json::parse(dump.out);
+  for (const char* sector : {"front", "frontLeft", "frontRight"}) navigator["inputs"][sector]["range"] = 1.2;
+  const fs::path files = scratch("navigator_files");
+  std::ofstream(files / "navigator.json") << navigator.dump(2);
+  const auto run = run_fuzzynav({"run", "scenarios/paper_s_bend_low_mu.json", "--navigator",
+                                 (files / "navigator.json").string(), "--controller", "dynamic", "-o",
+                                 (files / "run").string()});
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  check_record_is_run(records[1], files / "run");
+}
+
+TEST_CASE("sweep: a rulebase that comes from the navigator follows navigator:/rulebase", "[cli][sweep]") {
+  // --navigator's rulebase beats the scenario's (docs/navigation.md), so a point that sets the
+  // navigator's rulebase runs it; relative to the navigator file's folder, as in the file.
+  const fs::path out = scratch("navigator_rulebase");
+  const std::string variant = "tests/cli/data/rodic_mester_turn_when_blocked.fll";
+  const auto r = run_fuzzynav({"sweep", kLabyrinth, "--navigator", "scenarios/navigators/paper.json", "--set",
+                               "navigator:/rulebase=../../rulebases/rodic_mester.fll,../../" + variant,
+                               "--controllers", "dynamic", "--quiet", "-o", out.string()});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::vector<nlohmann::ordered_json> records = records_of(out);
+  REQUIRE(records.size() == 2);
+  CHECK(records[0]["fingerprint"] != records[1]["fingerprint"]);
+  const fs::path files = scratch("navigator_rulebase_files");
+  auto navigator = nlohmann::ordered_json::parse(slurp("scenarios/navigators/paper.json"));
+  navigator.erase("$schema");
+  navigator["rulebase"] = (fs::current_path() / variant).string();
+  std::ofstream(files / "variant.json") << navigator.dump(2);
+  for (const auto& [index, args] : std::vector<std::pair<int, std::vector<std::string>>>{
+           {0, {"--navigator", "scenarios/navigators/paper.json"}},
+           {1, {"--navigator", (files / "variant.json").string()}}}) {
+    const fs::path run_dir = files / ("run" + std::to_string(index));
+    std::vector<std::string> a{"run", kLabyrinth, "--controller", "dynamic", "-o", run_dir.string()};
+    a.insert(a.end(), args.begin(), args.end());
+    const auto run = run_fuzzynav(a);
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    check_record_is_run(records[index], run_dir);
+  }
+  // The variant rulebase loses the labyrinth that the paper's solves (docs/benchmarks.md).
+  CHECK(records[0]["end_reason"] == "goal_reached");
+  CHECK(records[1]["end_reason"] != "goal_reached");
+}
+
 TEST_CASE("sweep: --resume after a kill gives the uninterrupted records", "[cli][sweep]") {
   const fs::path full = scratch("resume_full"), cut = scratch("resume_cut");
   const std::vector<std::string> args{"sweep",   "scenarios/paper_s_bend_low_mu.json",
@@ -209,7 +277,12 @@ TEST_CASE("sweep: bad options are usage errors naming the pointer, before anythi
            {{"--set", "/ground=1"}, "/ground is an object, not a number"},
            {{"--scale", "/ground/mu=fast"}, "values must be numbers, got 'fast'"},
            {{"--scale", "/ground/mu=1:2:0"}, "a range's N must be a whole number"},
-           {{"--set", "navigator:/gain=1"}, "navigator: pointers point into a navigator file"},
+           {{"--set", "navigator:/gain=1"},
+            "--set navigator:/gain: the resolved navigator (fuzzynav run --dump-navigator) has no /gain"},
+           {{"--navigator", "scenarios/navigators/eight_sectors.json", "--set",
+             "navigator:/inputs/front/rays=5,0"},
+            "--set navigator:/inputs/front/rays: at point 1 (navigator:/inputs/front/rays = 0) the navigator "
+            "("},
            {{"--set", "ground/mu=1"}, "is not a JSON pointer"},
            {{"--set", "/ground/mu=0.3", "--mu", "0.5"}, "and --mu both set the floor's friction"},
            {{"--mu", "0.5"}, "give at least one --set POINTERS=LIST or --scale POINTERS=LIST"},

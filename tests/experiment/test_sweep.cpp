@@ -1,6 +1,7 @@
 // The sweep: LIST syntax, --set/--scale options and their errors, the grid, pointer resolution
-// into the scenario and the vehicle file (and its usage errors, before anything runs), and runs
-// that give the same records on any number of threads.
+// into the scenario, the vehicle file and the navigator (and its usage errors, before anything
+// runs), the rulebase that follows an edited navigator, and runs that give the same records on
+// any number of threads.
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
@@ -204,8 +205,10 @@ TEST_CASE("sweep: pointers resolve into the scenario and the vehicle, or name wh
   const std::string mass = error_of({{SweepMode::Scale, "vehicle:/inertia/mass/value=1,-1"}});
   CHECK(mass.rfind("--scale vehicle:/inertia/mass/value: at point 1", 0) == 0);
   CHECK(mass.find("the vehicle (") != std::string::npos);
-  CHECK(error_of({{SweepMode::Set, "navigator:/look_ahead=1"}})
-            .find("navigator: pointers point into a navigator file") != std::string::npos);
+  CHECK(error_of({{SweepMode::Set, "navigator:/look_ahead=1"}}) ==
+        "--set navigator:/look_ahead: the resolved navigator (fuzzynav run --dump-navigator) has no "
+        "/look_ahead: there is no member \"look_ahead\" at / (it has name, description, rulebase, inputs, "
+        "outputs, scanner, layers)");
   CHECK(
       error_of({{SweepMode::Set, "/ground/mu=0.3"}}, {0.5}).find("and --mu both set the floor's friction") !=
       std::string::npos);
@@ -243,4 +246,68 @@ TEST_CASE("sweep: the same records on 1 and 2 threads, and summary.csv has a row
   }
   CHECK(lines[0] == lines[1]);
   fs::remove_all(root);
+}
+
+TEST_CASE("sweep: navigator: pointers edit the resolved navigator; its rulebase follows", "[sweep]") {
+  const std::string root = FUZZYNAV_SOURCE_DIR;
+  const std::string paper_navigator = root + "/scenarios/navigators/paper.json";
+  const std::string variant = "../../tests/cli/data/rodic_mester_turn_when_blocked.fll";  // from its folder
+  std::ostringstream err;
+  // --navigator names the paper's navigator file, whose rulebase beats the scenario's: a point
+  // that sets navigator:/rulebase runs that rulebase (relative to the navigator's folder, as in
+  // the file), and each rulebase is compiled once.
+  SweepRequest q =
+      request({{SweepMode::Set, "navigator:/rulebase=../../rulebases/rodic_mester.fll," + variant},
+               {SweepMode::Set, "navigator:/inputs/course/clamp=true,false"}});
+  q.inputs.navigator = paper_navigator;
+  q.controllers = {"dynamic"};
+  const std::optional<SweepPlan> plan = plan_sweep(q, err);
+  INFO(err.str());
+  REQUIRE(plan);
+  REQUIRE(plan->points.size() == 4);
+  CHECK(plan->points[0].rulebase_path == root + "/rulebases/rodic_mester.fll");
+  CHECK(plan->points[1].rulebase_path == root + "/rulebases/rodic_mester.fll");
+  CHECK(plan->points[2].rulebase_path == root + "/tests/cli/data/rodic_mester_turn_when_blocked.fll");
+  CHECK(plan->navigators.size() == 4);  // 2 rulebases x 2 navigators (clamp or not)
+  CHECK(std::get<std::string>(plan->points[2].parameters[0].second) == variant);
+  CHECK(std::get<bool>(plan->points[1].parameters[1].second) == false);
+  // Each point's navigator is the edited one: its fingerprint differs, its clamp is set.
+  CHECK(plan->points[0].context.fingerprint_inputs != plan->points[1].context.fingerprint_inputs);
+  CHECK(plan->points[0].context.navigation->spec.inputs.front().clamp);
+  CHECK_FALSE(plan->points[1].context.navigation->spec.inputs.front().clamp);
+
+  const auto error_of = [&](std::vector<std::pair<SweepMode, std::string>> options, RunInputs inputs = {}) {
+    SweepRequest bad = request(std::move(options));
+    bad.inputs = std::move(inputs);
+    std::ostringstream ignored;
+    return usage_error([&] { plan_sweep(bad, ignored); });
+  };
+  // Without --navigator, the scenario's rulebase comes before its (built-in) navigator's: setting
+  // the navigator's would change nothing, and says so.
+  CHECK(error_of({{SweepMode::Set, "navigator:/rulebase=" + root + "/rulebases/rodic_mester.fll"}})
+            .find("--set navigator:/rulebase: the run's rulebase is the scenario's rulebase " + root +
+                  "/rulebases/rodic_mester.fll, which comes before a navigator's") != std::string::npos);
+  RunInputs with_rulebase;
+  with_rulebase.navigator = paper_navigator;
+  with_rulebase.rulebase = root + "/rulebases/rodic_mester.fll";
+  CHECK(error_of({{SweepMode::Set, "navigator:/rulebase=" + variant}}, with_rulebase)
+            .find("the run's rulebase is --rulebase ") != std::string::npos);
+  CHECK(error_of({{SweepMode::Set, "navigator:/rulebase=" + variant}, {SweepMode::Set, "/rulebase=x.fll"}})
+            .find("both set the run's rulebase") != std::string::npos);
+  // A value the navigator reader refuses names the pointer and the point.
+  RunInputs paper;
+  paper.navigator = paper_navigator;
+  const std::string refused = error_of({{SweepMode::Set, "navigator:/scanner/rays=360,0"}}, paper);
+  CHECK(refused.rfind(
+            "--set navigator:/scanner/rays: at point 1 (navigator:/scanner/rays = 0) the navigator (" +
+                paper_navigator + ") is refused: ",
+            0) == 0);
+  // A navigator file that does not read is invalid input, reported with its position.
+  RunInputs missing;
+  missing.navigator = root + "/no_such_navigator.json";
+  SweepRequest absent = request({{SweepMode::Set, "navigator:/inputs/course/clamp=false"}});
+  absent.inputs = missing;
+  std::ostringstream absent_err;
+  CHECK_FALSE(plan_sweep(absent, absent_err));
+  CHECK(absent_err.str().find("no_such_navigator.json") != std::string::npos);
 }
