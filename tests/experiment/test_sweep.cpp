@@ -249,7 +249,7 @@ TEST_CASE("sweep: the same records on 1 and 2 threads, and summary.csv has a row
   fs::remove_all(root);
 }
 
-TEST_CASE("sweep: navigator: pointers edit the resolved navigator; its rulebase follows", "[sweep]") {
+TEST_CASE("sweep: navigator: pointers edit the resolved navigator and its rulebase follows", "[sweep]") {
   const std::string root = FUZZYNAV_SOURCE_DIR;
   const std::string paper_navigator = root + "/scenarios/navigators/paper.json";
   const std::string variant = "../../tests/cli/data/rodic_mester_turn_when_blocked.fll";  // from its folder
