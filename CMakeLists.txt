@@ -39,11 +39,12 @@ add_subdirectory(vehicle)
 add_subdirectory(control)
 add_subdirectory(sim)
 add_subdirectory(report)
+add_subdirectory(tune)
 
 add_library(fuzzynav INTERFACE)
 add_library(fuzzynav::fuzzynav ALIAS fuzzynav)
 target_link_libraries(fuzzynav INTERFACE
-  fuzzynav_common fuzzynav_dsl fuzzynav_fuzzy_engine fuzzynav_vehicle fuzzynav_control fuzzynav_sim fuzzynav_report)
+  fuzzynav_common fuzzynav_dsl fuzzynav_fuzzy_engine fuzzynav_vehicle fuzzynav_control fuzzynav_sim fuzzynav_report fuzzynav_tune)
 set_target_properties(fuzzynav PROPERTIES EXPORT_NAME fuzzynav)
 install(TARGETS fuzzynav EXPORT fuzzynavTargets)
 

@@ -1,0 +1,40 @@
+// Mirror ties (`fuzzynav tune --mirror`): the mirror map of a rulebase (properties.mirror,
+// docs/rulebase-json.md) extended from variables to parameters. A term's image is the term of
+// the image variable with the mirrored membership function (as coverage's symmetry check
+// defines it); each parameter of the term then equals +- a parameter of its image: for
+// course -> -course, LEFT.mean == -RIGHT.mean and LEFT.standard_deviation ==
+// RIGHT.standard_deviation; a triangle (a, b, c) mirrors to (-c, -b, -a); an SShape to a ZShape.
+// Rule weights are tied to the weights of the image rules.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "fuzzy_engine/coverage.hpp"
+#include "fuzzy_engine/model.hpp"
+#include "tune/parameters.hpp"
+
+namespace fuzzynav::tune {
+
+// The mirror map declared in properties.mirror. nullopt with an empty `error` when the
+// rulebase declares none, with `error` set when it is malformed.
+std::optional<fuzzy::MirrorMap> declared_mirror(const fuzzy::EngineModel& model, std::string& error);
+
+struct MirrorTies {
+  // For each parameter (list_parameters order): its image's index and sign (image value ==
+  // sign * value). A parameter that maps to itself with sign 1 is its own image.
+  std::vector<std::pair<std::size_t, double>> image;
+  std::string description;  // "course -> -course, proximityRgt <-> proximityLft, yawrate -> -yawrate"
+};
+
+// Throws TuneError when the rulebase has no (valid) mirror map, or is not symmetric under it
+// (terms or rules without an image: the tuned rulebase could not be symmetric either).
+// `free` says which parameters may move: rule images are only looked up for free weights.
+MirrorTies mirror_ties(const fuzzy::EngineModel& model, std::span<const Parameter> parameters,
+                       const std::vector<bool>& free);
+
+}  // namespace fuzzynav::tune
