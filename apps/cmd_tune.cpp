@@ -208,6 +208,7 @@ int run_tune(const TuneOptions& o) {
           if (p.lower < p.upper) listed.push_back(p);
       } else {
         const tune::ParameterSpace s(*rulebase->model, space);
+        for (const std::string& w : s.warnings()) std::cerr << o.rulebase << ": warning: " << w << "\n";
         for (std::size_t i = 0; i < s.parameters().size(); ++i)
           if (s.is_free(i)) listed.push_back(s.parameters()[i]);
       }

@@ -88,3 +88,9 @@ if(FUZZYNAV_FUZZ)
   string(REPLACE ";" "\n" target_lines "${FUZZYNAV_FUZZ_TARGETS}")
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/targets "${target_lines}\n")
 endif()
+fuzzynav_fuzz_target(tune_data SOURCES fuzz_tune_data.cpp DICT dict/tune_data.dict MAX_LEN 4096
+  LIBS fuzzynav::tune
+  SEEDS tests/tune/data/errors/*.csv fuzz/seeds/eval_csv/* rulebases/*.csv)
+fuzzynav_fuzz_target(tune_history SOURCES fuzz_tune_history.cpp DICT dict/tune_history.dict MAX_LEN 4096
+  LIBS fuzzynav::tune
+  SEEDS fuzz/seeds/tune_history/*)

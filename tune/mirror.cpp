@@ -134,13 +134,12 @@ MirrorTies mirror_ties(const EngineModel& model, std::span<const Parameter> para
                     "{\"mirror\": {\"course\": \"-course\", ...}}; FLL: a #@properties: line; "
                     "docs/rulebase-json.md)");
   const fuzzy::SymmetryReport symmetry = fuzzy::structural_symmetry(model, *mirror);
-  if (!symmetry.unmirrored_terms.empty() || !symmetry.unmirrored_rules.empty()) {
+  if (!symmetry.unmirrored_terms.empty()) {
     std::string list;
     for (const auto& t : symmetry.unmirrored_terms) list += (list.empty() ? "" : ", ") + t.name;
-    for (const auto& r : symmetry.unmirrored_rules)
-      list += (list.empty() ? "rule " : ", rule ") + fuzzy::rule_label(r);
-    throw TuneError(false, "--mirror: the rulebase is not symmetric under its mirror map (no mirror image: " +
-                               list + "); `fuzzynav validate --coverage` shows the symmetry check");
+    throw TuneError(false, "--mirror: terms without a mirror image under the mirror map: " + list +
+                               " (their parameters cannot be tied; `fuzzynav validate --coverage` shows the "
+                               "symmetry check)");
   }
 
   // Parameter index by site.
@@ -154,6 +153,17 @@ MirrorTies mirror_ties(const EngineModel& model, std::span<const Parameter> para
   ties.image.resize(parameters.size());
   for (std::size_t i = 0; i < parameters.size(); ++i) ties.image[i] = {i, 1.0};
   ties.description = describe(model, *mirror);
+  if (!symmetry.unmirrored_rules.empty()) {
+    std::string list;
+    for (const auto& r : symmetry.unmirrored_rules) list += (list.empty() ? "" : ", ") + fuzzy::rule_label(r);
+    ties.warnings.push_back("--mirror: rule" + std::string(symmetry.unmirrored_rules.size() == 1 ? " " : "s ") + list +
+                            " have no mirror image: the tuned rulebase ties every mirrored parameter but keeps "
+                            "that asymmetry of the rules");
+  }
+  const auto asymmetric_at_start = [&](const fuzzy::RuleRef& r) {
+    return std::find(symmetry.unmirrored_rules.begin(), symmetry.unmirrored_rules.end(), r) !=
+           symmetry.unmirrored_rules.end();
+  };
 
   const auto variables = [&](const auto& vars, const std::vector<MirrorMap::Entry>& map,
                              ParameterSite::Owner owner) {
@@ -217,10 +227,12 @@ MirrorTies mirror_ties(const EngineModel& model, std::span<const Parameter> para
     if (p.site.owner != ParameterSite::Owner::Rule || !free[i]) continue;
     const fuzzy::Rule& rule = model.rule_blocks[p.site.variable].rules[p.site.term];
     if (!rule.enabled || !model.rule_blocks[p.site.variable].enabled) continue;
+    if (asymmetric_at_start({p.site.variable, p.site.term})) continue;  // no image: its weight is its own
     EngineModel probe = model;
     double& weight = probe.rule_blocks[p.site.variable].rules[p.site.term].weight;
     weight = weight > 0.5 ? weight - 0.25 : weight + 0.25;
-    const fuzzy::SymmetryReport changed = fuzzy::structural_symmetry(probe, *mirror);
+    fuzzy::SymmetryReport changed = fuzzy::structural_symmetry(probe, *mirror);
+    std::erase_if(changed.unmirrored_rules, asymmetric_at_start);
     if (changed.unmirrored_rules.empty()) continue;  // its own image
     std::optional<std::size_t> other;
     for (const fuzzy::RuleRef& r : changed.unmirrored_rules)

@@ -29,10 +29,13 @@ struct MirrorTies {
   // sign * value). A parameter that maps to itself with sign 1 is its own image.
   std::vector<std::pair<std::size_t, double>> image;
   std::string description;  // "course -> -course, proximityRgt <-> proximityLft, yawrate -> -yawrate"
+  // Rules without a mirror image in the start: the tuned rulebase keeps that asymmetry.
+  std::vector<std::string> warnings;
 };
 
-// Throws TuneError when the rulebase has no (valid) mirror map, or is not symmetric under it
-// (terms or rules without an image: the tuned rulebase could not be symmetric either).
+// Throws TuneError when the rulebase has no (valid) mirror map, or a term without a mirror
+// image (its parameters could not be tied). Rules without an image are a warning: the tuned
+// rulebase is then exactly as asymmetric as the start, in those rules only.
 // `free` says which parameters may move: rule images are only looked up for free weights.
 MirrorTies mirror_ties(const fuzzy::EngineModel& model, std::span<const Parameter> parameters,
                        const std::vector<bool>& free);

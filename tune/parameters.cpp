@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <type_traits>
 
 #include "common/diagnostic.hpp"
@@ -183,8 +184,8 @@ Bounds default_bounds(ParameterKind kind, double v, double minimum, double maxim
     }
     case ParameterKind::Width: {
       if (!std::isfinite(width) || !(width > 0) || !(v > 0)) return {v, v};
-      // Positive: never below a thousandth of the range (or the start, if narrower).
-      return {std::max(v - fraction * width, std::min(v, 1e-3 * width)), v + fraction * width};
+      // Positive: never below kMinExtent of the range (or the start, if narrower).
+      return {std::max(v - fraction * width, std::min(v, kMinExtent * width)), v + fraction * width};
     }
     case ParameterKind::Slope: {
       if (v == 0) return {v, v};
@@ -374,9 +375,14 @@ ParameterSpace::ParameterSpace(const EngineModel& model, const SpaceOptions& opt
     MirrorTies ties = mirror_ties(model, parameters_, free_);
     mirror_ = std::move(ties.image);
     mirror_text_ = std::move(ties.description);
+    warnings_ = std::move(ties.warnings);
     for (std::size_t i = 0; i < n; ++i) {
       const auto [j, sign] = mirror_[i];
       if (j == i && sign > 0) continue;
+      if (j == i) {  // its own negative (a centred term's centre): pinned at 0, where the start has it
+        free_[i] = false;
+        continue;
+      }
       // Free together: free if either is, unless --fix names either.
       const bool together = (free_[i] || free_[j]) && !fixed_explicitly[i] && !fixed_explicitly[j];
       free_[i] = free_[j] = together;
@@ -398,9 +404,21 @@ ParameterSpace::ParameterSpace(const EngineModel& model, const SpaceOptions& opt
       lower[i] = upper[i] = start_values_[i];
     }
 
-  // Order constraints, each as the start has it: within each term, then across the terms of
-  // each variable by their positions.
-  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  // Rounding: 6 significant decimals of the variable's range (of the value itself for slopes
+  // and Linear coefficients).
+  rounding_scale_.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    double scale = parameters_[i].scale;
+    if (parameters_[i].kind == ParameterKind::Slope || parameters_[i].kind == ParameterKind::Coefficient)
+      scale = std::max(std::fabs(start_values_[i]), 1e-300);
+    const int decimals = rounding_decimals(scale);
+    if (decimals >= 0) rounding_scale_[i] = std::pow(10.0, decimals);
+  }
+
+  // Order constraints, each as the start has it: within each term (with a gap, so that a
+  // triangle or a ramp never collapses to a point), then across the terms of each variable by
+  // their positions.
+  std::vector<OrderConstraint> edges;
   {
     // The index of each term's first parameter (npos for a term without parameters).
     constexpr std::size_t npos = static_cast<std::size_t>(-1);
@@ -415,20 +433,23 @@ ParameterSpace::ParameterSpace(const EngineModel& model, const SpaceOptions& opt
       if (s.slot != 0 || s.owner == ParameterSite::Owner::Rule) continue;
       (s.owner == ParameterSite::Owner::Input ? first_of_input : first_of_output)[s.variable][s.term] = i;
     }
-    const auto add_edge = [&](std::size_t a, std::size_t b) {
+    // An order as the start has it, each step at least kMinExtent of the range (or the start's
+    // step, if smaller), a whole number of rounding steps.
+    const auto add_chain_edge = [&](std::size_t a, std::size_t b) {
       const double va = start_values_[a], vb = start_values_[b];
       if (!std::isfinite(va) || !std::isfinite(vb)) return;
-      if (va <= vb)
-        edges.emplace_back(a, b);
-      else
-        edges.emplace_back(b, a);
+      if (vb < va) std::swap(a, b);
+      double gap = std::min(std::fabs(vb - va), kMinExtent * parameters_[a].scale);
+      if (!std::isfinite(gap)) gap = 0.0;
+      if (rounding_scale_[a] > 0) gap = std::floor(gap * rounding_scale_[a]) / rounding_scale_[a];
+      edges.push_back({a, b, gap});
     };
     const auto variable = [&](const auto& var, const std::vector<std::size_t>& term_first) {
       for (std::size_t t = 0; t < var.terms.size(); ++t) {
         if (term_first[t] == npos) continue;
         for (const auto& chain : layout_of(var.terms[t].shape).chains)
           for (std::size_t k = 1; k < chain.size(); ++k)
-            add_edge(term_first[t] + chain[k - 1], term_first[t] + chain[k]);
+            add_chain_edge(term_first[t] + chain[k - 1], term_first[t] + chain[k]);
       }
       // Terms by position (the mean of the first and last position slots at the start).
       std::vector<std::pair<double, std::size_t>> positions;
@@ -446,9 +467,10 @@ ParameterSpace::ParameterSpace(const EngineModel& model, const SpaceOptions& opt
                    pb = *layout_of(var.terms[tb].shape).position;
         const std::size_t a1 = term_first[ta] + pa.first, b1 = term_first[tb] + pb.first;
         const std::size_t a2 = term_first[ta] + pa.second, b2 = term_first[tb] + pb.second;
-        // Only a strict order is kept: terms at the same place may pass each other.
-        if (start_values_[a1] < start_values_[b1]) edges.emplace_back(a1, b1);
-        if (start_values_[a2] < start_values_[b2]) edges.emplace_back(a2, b2);
+        // Only a strict order is kept (terms at the same place may pass each other), with the
+        // same gap as a term's own steps: two terms never merge into one.
+        if (start_values_[a1] < start_values_[b1]) add_chain_edge(a1, b1);
+        if (start_values_[a2] < start_values_[b2]) add_chain_edge(a2, b2);
       }
     };
     for (std::size_t v = 0; v < model.inputs.size(); ++v) variable(model.inputs[v], first_of_input[v]);
@@ -457,27 +479,34 @@ ParameterSpace::ParameterSpace(const EngineModel& model, const SpaceOptions& opt
   if (!mirror_.empty()) {  // closed under the mirror, so the constraint set is mirror-invariant
     const std::size_t count = edges.size();
     for (std::size_t e = 0; e < count; ++e) {
-      const auto [a, b] = edges[e];
-      const auto [ia, sa] = mirror_[a];
-      const auto [ib, sb] = mirror_[b];
+      const OrderConstraint c = edges[e];
+      const auto [ia, sa] = mirror_[c.lower];
+      const auto [ib, sb] = mirror_[c.upper];
       if (sa > 0 && sb > 0)
-        edges.emplace_back(ia, ib);
+        edges.push_back({ia, ib, c.gap});
       else if (sa < 0 && sb < 0)
-        edges.emplace_back(ib, ia);
+        edges.push_back({ib, ia, c.gap});
     }
   }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  // One constraint per pair, the largest gap.
+  std::sort(edges.begin(), edges.end(), [](const OrderConstraint& x, const OrderConstraint& y) {
+    return std::tie(x.lower, x.upper, y.gap) < std::tie(y.lower, y.upper, x.gap);
+  });
+  edges.erase(std::unique(edges.begin(), edges.end(),
+                          [](const OrderConstraint& x, const OrderConstraint& y) {
+                            return x.lower == y.lower && x.upper == y.upper;
+                          }),
+              edges.end());
   edges_ = edges;
 
   // Topological order (Kahn; every edge holds at the start with equal values only inside a
   // term's own chain, so the graph is acyclic).
-  std::vector<std::vector<std::size_t>> successors(n), preds(n);
+  std::vector<std::vector<std::pair<std::size_t, double>>> successors(n), preds(n);
   std::vector<std::size_t> indegree(n, 0);
-  for (const auto& [a, b] : edges_) {
-    successors[a].push_back(b);
-    preds[b].push_back(a);
-    ++indegree[b];
+  for (const OrderConstraint& c : edges_) {
+    successors[c.lower].emplace_back(c.upper, c.gap);
+    preds[c.upper].emplace_back(c.lower, c.gap);
+    ++indegree[c.upper];
   }
   std::vector<std::size_t> ready;
   for (std::size_t i = n; i-- > 0;)
@@ -486,7 +515,7 @@ ParameterSpace::ParameterSpace(const EngineModel& model, const SpaceOptions& opt
     const std::size_t i = ready.back();
     ready.pop_back();
     order_.push_back(i);
-    for (std::size_t j : successors[i])
+    for (const auto& [j, gap] : successors[i])
       if (--indegree[j] == 0) ready.push_back(j);
   }
   if (order_.size() != n) throw TuneError(false, "the order constraints of the rulebase form a cycle");
@@ -497,24 +526,15 @@ ParameterSpace::ParameterSpace(const EngineModel& model, const SpaceOptions& opt
   }
   // Bounds along the constraints: lower forward, upper backward.
   for (std::size_t i : order_)
-    for (std::size_t p : preds[i]) lower[i] = std::max(lower[i], lower[p]);
+    for (const auto& [p, gap] : preds[i]) lower[i] = std::max(lower[i], lower[p] + gap);
   for (std::size_t k = order_.size(); k-- > 0;) {
     const std::size_t i = order_[k];
-    for (std::size_t s : successors[i]) upper[i] = std::min(upper[i], upper[s]);
+    for (const auto& [s, gap] : successors[i]) upper[i] = std::min(upper[i], upper[s] - gap);
   }
   for (std::size_t i = 0; i < n; ++i) {
-    parameters_[i].lower = lower[i];
-    parameters_[i].upper = upper[i];
+    parameters_[i].lower = lower[i] + 0.0;  // + 0.0: no -0 from a mirrored bound
+    parameters_[i].upper = upper[i] + 0.0;
     if (!(lower[i] < upper[i])) free_[i] = false;  // pinned by the constraints
-  }
-
-  rounding_scale_.assign(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    double scale = parameters_[i].scale;
-    if (parameters_[i].kind == ParameterKind::Slope || parameters_[i].kind == ParameterKind::Coefficient)
-      scale = std::max(std::fabs(start_values_[i]), 1e-300);
-    const int decimals = rounding_decimals(scale);
-    if (decimals >= 0) rounding_scale_[i] = std::pow(10.0, decimals);
   }
 
   // Coordinates: one per free parameter, a mirror pair sharing one.
@@ -526,10 +546,6 @@ ParameterSpace::ParameterSpace(const EngineModel& model, const SpaceOptions& opt
     grouped[i] = true;
     if (!mirror_.empty()) {
       const auto [j, sign] = mirror_[i];
-      if (j == i && sign < 0) {  // its own negative: pinned at 0 (the start is symmetric)
-        free_[i] = false;
-        continue;
-      }
       if (j != i) {
         g.members.push_back({j, sign});
         grouped[j] = true;
@@ -573,7 +589,7 @@ void ParameterSpace::decode(std::span<const double> unit, std::span<double> valu
   for (std::size_t k = 0; k < order_.size(); ++k) {
     const std::size_t i = order_[k];
     for (std::size_t p = predecessor_start_[k]; p < predecessor_start_[k + 1]; ++p)
-      values[i] = std::max(values[i], values[predecessors_[p]]);
+      values[i] = std::max(values[i], values[predecessors_[p].first] + predecessors_[p].second);
   }
   if (!mirror_.empty()) {
     thread_local std::vector<double> before;
@@ -585,6 +601,8 @@ void ParameterSpace::decode(std::span<const double> unit, std::span<double> valu
     if (free_[i] && rounding_scale_[i] > 0)
       values[i] = std::round(values[i] * rounding_scale_[i]) / rounding_scale_[i];
   clamp_free();
+  for (std::size_t i = 0; i < n; ++i)
+    if (free_[i]) values[i] += 0.0;  // -0 (a mirrored 0) is written as 0
 }
 
 std::vector<double> ParameterSpace::decode(std::span<const double> unit) const {
@@ -628,10 +646,17 @@ std::optional<std::string> ParameterSpace::violation(std::span<const double> val
              number_text(p.upper) + "]";
     if (p.kind == ParameterKind::Width && !(values[i] > 0)) return p.name + " is not positive";
   }
-  for (const auto& [a, b] : edges_)
-    if (!(values[a] <= values[b]))
-      return parameters_[a].name + " = " + number_text(values[a]) + " > " + parameters_[b].name + " = " +
-             number_text(values[b]);
+  for (const OrderConstraint& c : edges_) {
+    // The gap, less what rounding may take from it (two steps) and float noise.
+    const double step = rounding_scale_[c.lower] > 0 ? 1.0 / rounding_scale_[c.lower] : 0.0;
+    const double slack = c.gap > 0 ? 2 * step + 1e-12 * std::fabs(values[c.upper]) : 0.0;
+    if (!(values[c.upper] - values[c.lower] >= c.gap - slack))
+      return parameters_[c.lower].name + " = " + number_text(values[c.lower]) + " and " +
+             parameters_[c.upper].name + " = " + number_text(values[c.upper]) + " are not in order (at least " +
+             number_text(c.gap) + " apart)";
+    if (c.gap > 0 && !(values[c.upper] > values[c.lower]))
+      return parameters_[c.lower].name + " and " + parameters_[c.upper].name + " collapsed to one point";
+  }
   if (!mirror_.empty())
     for (std::size_t i = 0; i < n; ++i) {
       const auto [j, sign] = mirror_[i];

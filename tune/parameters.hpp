@@ -13,14 +13,16 @@
 //   - each parameter inside its bounds (inside its variable's range for locations, positive for
 //     widths, the sign kept for slopes, [0, 1] for heights and weights);
 //   - each term's own parameter order as the start has it (a triangle's a <= b <= c, a ramp's
-//     direction, a Discrete term's abscissae);
+//     direction, a Discrete term's abscissae), each step at least kMinExtent of the range (or
+//     the start's step, if smaller): no term collapses to a point;
 //   - the terms of a variable in the order of their positions (a Gaussian's mean, a triangle's
-//     peak, a trapezoid's core ends ...) as the start has them;
+//     peak, a trapezoid's core ends ...) as the start has them, as far apart (kMinExtent);
 //   - with a mirror map, the mirror image of every parameter equal to the mirrored parameter
 //     (course.LEFT.mean == -course.RIGHT.mean), so coverage's symmetry check passes.
 // decode is: coordinates -> values (mirror ties share a coordinate) -> clamp into the bounds
 // (propagated along the order constraints, so that they are consistent) -> one forward pass
-// over the order constraints in topological order (x_j = max(x_j, x_i) for every x_i <= x_j)
+// over the order constraints in topological order (x_j = max(x_j, x_i + gap) for every
+// x_i + gap <= x_j)
 // -> with a mirror, the average of the point and its mirror image (the constraint set is
 // convex and mirror-invariant, so the average is feasible and symmetric) -> rounding to 6
 // significant decimals of the variable's range (monotone and odd, so order and symmetry stay)
@@ -45,6 +47,12 @@ namespace fuzzynav::tune {
 // 2: a malformed glob, a bounds fraction out of range); the others do not fit the rulebase or
 // the data (exit status 1: a glob that matches no parameter, nothing left to tune, --mirror
 // without a mirror map or on an asymmetric rulebase).
+// The smallest extent a search gives a term: a width (standard deviation, ...) or a step of a
+// term's own order (a triangle's b - a, ...) is at least this fraction of the variable's range
+// width, unless the start's is smaller (then the start's). Narrower terms are all but invisible
+// to the coverage and symmetry checks, which sample the range.
+inline constexpr double kMinExtent = 0.01;
+
 struct TuneError : std::runtime_error {
   TuneError(bool usage_error, const std::string& message) : std::runtime_error(message), usage(usage_error) {}
   bool usage;
@@ -131,8 +139,14 @@ class ParameterSpace {
   bool mirrored() const { return !mirror_.empty(); }
   // The mirror map's description, e.g. "course -> -course, proximityRgt <-> proximityLft".
   const std::string& mirror_description() const { return mirror_text_; }
-  // The order constraints: (i, j) means value[i] <= value[j].
-  const std::vector<std::pair<std::size_t, std::size_t>>& order_constraints() const { return edges_; }
+  // What the user should know about the space (e.g. rules without a mirror image).
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  // The order constraints: value[lower] + gap <= value[upper].
+  struct OrderConstraint {
+    std::size_t lower, upper;
+    double gap;
+  };
+  const std::vector<OrderConstraint>& order_constraints() const { return edges_; }
 
   // Any point (coordinates outside [0, 1] are clamped) -> one value per parameter, feasible.
   void decode(std::span<const double> unit, std::span<double> values) const;
@@ -163,14 +177,15 @@ class ParameterSpace {
   std::vector<double> start_unit_;
   std::vector<double> start_values_;
   std::vector<double> rounding_scale_;  // 10^decimals per parameter; 0: not rounded
-  std::vector<std::pair<std::size_t, std::size_t>> edges_;
+  std::vector<OrderConstraint> edges_;
   // The forward pass: parameters in topological order, each with its predecessors.
   std::vector<std::size_t> order_;
   std::vector<std::size_t> predecessor_start_;  // CSR over order_ positions
-  std::vector<std::size_t> predecessors_;
+  std::vector<std::pair<std::size_t, double>> predecessors_;  // (parameter, gap)
   // Mirror image of each parameter (index, sign); empty without a mirror.
   std::vector<std::pair<std::size_t, double>> mirror_;
   std::string mirror_text_;
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace fuzzynav::tune

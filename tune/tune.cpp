@@ -376,9 +376,11 @@ std::string short_number(double v) {
 }
 
 // The exact coverage of a model (its proven gaps), or nullopt when it cannot be analysed.
-std::optional<fuzzy::ExactCoverage> coverage_of(const fuzzy::EngineModel& model) {
+std::optional<fuzzy::ExactCoverage> coverage_of(const fuzzy::EngineModel& model, std::size_t box_budget) {
+  fuzzy::ExactCoverageOptions options;
+  options.box_budget = box_budget;
   try {
-    return fuzzy::exact_coverage(model);
+    return fuzzy::exact_coverage(model, options);
   } catch (const std::exception&) {
     return std::nullopt;
   }
@@ -459,6 +461,7 @@ std::optional<TuneResult> run_tune(const TuneRequest& request, std::ostream& err
   }
 
   const ParameterSpace space(request.model, request.space);
+  for (const std::string& w : space.warnings()) err << request.rulebase << ": warning: " << w << "\n";
   OptimiserSettings settings = request.optimiser;
   if (settings.budget == 0) settings.budget = request.data ? kDefaultDataBudget : kDefaultSuiteBudget;
   settings.objectives = result.objectives.size();
@@ -684,8 +687,9 @@ std::optional<TuneResult> run_tune(const TuneRequest& request, std::ostream& err
 
   // Coverage: proven gaps of the tuned rulebase where the start was covered.
   const fuzzy::EngineModel tuned_model = space.model_for(result.history[result.tuned].values);
-  const std::optional<fuzzy::ExactCoverage> before = coverage_of(request.model);
-  const std::optional<fuzzy::ExactCoverage> after = coverage_of(tuned_model);
+  const std::optional<fuzzy::ExactCoverage> before = coverage_of(request.model, request.coverage_box_budget);
+  const std::optional<fuzzy::ExactCoverage> after =
+      result.tuned == result.start ? before : coverage_of(tuned_model, request.coverage_box_budget);
   if (before && after) {
     result.coverage_initial = summary_of(*before);
     result.coverage_tuned = summary_of(*after);

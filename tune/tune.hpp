@@ -50,6 +50,9 @@ struct TuneRequest {
   OptimiserSettings optimiser;  // budget 0: kDefaultDataBudget / kDefaultSuiteBudget
   unsigned jobs = 1;
   std::size_t patience = 5;  // validation checks without improvement before the search stops
+  // The exact coverage check of the start and the tuned rulebase (fuzzy::exact_coverage): its
+  // box budget, as `validate --coverage --box-budget`.
+  std::size_t coverage_box_budget = 300'000;
   bool resume = false;
   bool quiet = false;  // no progress on stderr
   std::filesystem::path out;
