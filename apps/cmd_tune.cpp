@@ -12,12 +12,12 @@
 #include <thread>
 
 #include "apps/cli_options.hpp"
-#include "apps/cmd_bench.hpp"
 #include "apps/command.hpp"
 #include "apps/rulebase_loader.hpp"
 #include "dsl/rulebase.hpp"
+#include "experiment/bench.hpp"
+#include "experiment/records.hpp"
 #include "report/html_report.hpp"
-#include "sim/output.hpp"
 #include "tune/tune.hpp"
 
 namespace fuzzynav::app {
@@ -77,7 +77,7 @@ std::string command_line(const TuneOptions& o) {
   if (!o.controllers.empty()) add("--controllers", join_names(o.controllers));
   if (!o.mu.empty()) {
     std::string list;
-    for (double m : o.mu) list += (list.empty() ? "" : ",") + sim::mu_text(m);
+    for (double m : o.mu) list += (list.empty() ? "" : ",") + experiment::mu_text(m);
     add("--mu", list);
   }
   if (!o.engine.empty()) add("--engine", o.engine);
@@ -90,30 +90,27 @@ std::string command_line(const TuneOptions& o) {
 
 // The suite's runs as `bench` plans them (every world x controller x mu), with what they share.
 struct LoadedSuite {
-  std::unique_ptr<BenchInputs> inputs;
+  std::unique_ptr<experiment::BenchInputs> inputs;
   tune::SuiteSetup setup;
 };
 
 std::optional<LoadedSuite> load_suite(const std::string& path, const TuneOptions& o, unsigned jobs) {
   LoadedSuite loaded;
-  loaded.inputs = load_bench_inputs(path, o.rulebase, o.engine, std::cerr, o.integrator);
+  experiment::RunInputs given;
+  given.rulebase = o.rulebase;  // RULEBASE, whatever the suite or the navigator name
+  given.navigator = o.navigator;
+  given.engine = o.engine;
+  given.integrator = o.integrator;
+  loaded.inputs = experiment::load_bench_inputs(path, given, std::cerr);
   if (!loaded.inputs) return std::nullopt;
-  BenchInputs& in = *loaded.inputs;
-  sim::SuiteWorlds worlds = sim::expand_suite(in.suite, in.footprint, jobs);
-  apply_integrator(worlds, in);
-  std::cerr << dsl::format(worlds.diagnostics);
-  if (dsl::has_errors(worlds.diagnostics)) return std::nullopt;
-  const std::vector<std::string> controllers = o.controllers.empty() ? in.suite.controllers : o.controllers;
-  const std::vector<double> mu = o.mu.empty() ? in.suite.mu : o.mu;
-  std::vector<sim::ControllerKind> kinds;
-  for (const std::string& c : controllers)
-    for (const auto& [name, kind] : sim::controller_names())
-      if (name == c) kinds.push_back(kind);
-  loaded.setup.name = in.suite.name;
-  loaded.setup.worlds = std::move(worlds.worlds);
-  loaded.setup.runs = sim::plan_runs(loaded.setup.worlds, kinds, mu);
-  loaded.setup.context = in.context;
-  loaded.setup.engine = std::string(sim::name_of(in.context.engine));
+  std::optional<experiment::BenchPlan> plan =
+      experiment::plan_bench(*loaded.inputs, o.controllers, o.mu, 1, 1, jobs, std::cerr);
+  if (!plan) return std::nullopt;
+  loaded.setup.name = loaded.inputs->suite.name;
+  loaded.setup.worlds = std::move(plan->worlds);
+  loaded.setup.runs = std::move(plan->runs);
+  loaded.setup.context = loaded.inputs->context;
+  loaded.setup.engine = std::string(sim::name_of(loaded.inputs->context.engine));
   if (loaded.setup.runs.empty()) {
     std::cerr << path << ": error: the suite has no run (no world, controller or friction value)\n";
     return std::nullopt;
@@ -176,18 +173,14 @@ int run_tune(const TuneOptions& o) {
     throw UsageError{"--validate takes a " +
                      std::string(o.suite.empty() ? "CSV file with --data" : "suite with --suite") +
                      ", got '" + o.validate + "'"};
-  for (const std::string& c : o.controllers) {
-    const auto names = sim::controller_names();
-    if (std::none_of(names.begin(), names.end(), [&](const auto& n) { return n.first == c; }))
+  for (const std::string& c : o.controllers)
+    if (!experiment::controller_kind(c))
       throw UsageError{"--controllers takes kinematic and/or dynamic, got '" + c + "'"};
-  }
   for (double m : o.mu) check_mu(m);
   if (!o.engine.empty()) check_engine(o.engine);
   if (!o.integrator.empty()) check_integrator(o.integrator);
-  if (!o.navigator.empty())
-    throw UsageError{
-        "--navigator: navigator files (issue 14) are not in this build yet; tune the rulebase with "
-        "the default navigator"};
+  if (!o.navigator.empty() && o.suite.empty())
+    throw UsageError{"--navigator chooses how a suite's runs sense and drive; it needs --suite"};
   if (o.patience == 0) throw UsageError{"--patience must be at least 1"};
   if (std::find(o.keep.begin(), o.keep.end(), "none") != o.keep.end() && o.keep.size() > 1)
     throw UsageError{"--keep none keeps nothing; it cannot be combined with other --keep metrics"};
@@ -297,9 +290,9 @@ const CommandRegistration registration{Command{
           "--method", o->method,
           "cmaes (default), xnes, pso, sade, bobyqa, nelder-mead, GLOBAL+bobyqa; nsga2 (default, 2+ "
           "objectives)");
-      sub.add_option("--budget", o->budget,
-                     "Objective evaluations (default 2000 with --data, 300 with --suite)")
-          ->check(whole_number());
+      auto* budget = sub.add_option("--budget", o->budget,
+                                    "Objective evaluations (default 2000 with --data, 300 with --suite)")
+                         ->check(whole_number());
       sub.add_option("--population", o->population, "Population of the method (default: the method's)")
           ->check(whole_number());
       sub.add_option("--seed", o->seed, "Seed of the search (default 1)")->check(whole_number());
@@ -323,7 +316,9 @@ const CommandRegistration registration{Command{
           "--keep", o->keep,
           "Suite metric no candidate may do worse on than the start (repeatable; default: success; "
           "none: no such constraint)");
-      sub.add_option("--navigator", o->navigator, "Navigator file (issue 14; not in this build yet)");
+      sub.add_option(
+          "--navigator", o->navigator,
+          "Navigator file of the suite's runs (docs/navigation.md; default: the suite's, else the paper's)");
       sub.add_option("--controllers", o->controllers, "Controllers, comma-separated (default: the suite's)")
           ->delimiter(',');
       sub.add_option(
@@ -338,7 +333,8 @@ const CommandRegistration registration{Command{
       add_output_option(sub, o->out,
                         "Output directory: tuned.EXT, tune.json, history.jsonl, report.html, ...");
       sub.add_flag("--quiet", o->quiet, "No progress on stderr");
-      return [o, &sub, minimize, maximize] {
+      return [o, &sub, minimize, maximize, budget] {
+        if (budget->count() > 0 && o->budget == 0) throw UsageError{"--budget must be at least 1 evaluation"};
         // Objectives in the order given, --minimize and --maximize interleaved.
         o->objectives.clear();
         std::size_t next_min = 0, next_max = 0;

@@ -21,7 +21,8 @@ namespace {
 
 const fuzzynav::fuzzy::EngineModel& model() {
   static const fuzzynav::fuzzy::EngineModel m = [] {
-    const auto loaded = fuzzynav::dsl::load_rulebase(std::string(FUZZYNAV_SOURCE_DIR) + "/rulebases/rodic_mester.fll");
+    const auto loaded =
+        fuzzynav::dsl::load_rulebase(std::string(FUZZYNAV_SOURCE_DIR) + "/rulebases/rodic_mester.fll");
     if (!loaded.model) std::abort();
     return *loaded.model;
   }();

@@ -38,8 +38,9 @@ struct Suite {
   std::string file;  // as given
   std::string name;  // default: the file's stem
   std::string description;
-  std::string rulebase;  // resolved path; empty: none (then `bench` needs --rulebase)
-  std::string vehicle;   // resolved path; empty: the built-in Table A1 parameters
+  std::string rulebase;   // resolved path; empty: the navigator's, else none (then `bench` needs --rulebase)
+  std::string navigator;  // resolved path; empty: the paper's navigator (docs/navigation.md)
+  std::string vehicle;    // resolved path; empty: the built-in Table A1 parameters
   std::vector<std::string> controllers{"kinematic", "dynamic"};
   std::vector<double> mu{0.75, 0.45};
   double nominal_speed = kNominalSpeed;  // m/s, t_opt = optimal path length / nominal_speed

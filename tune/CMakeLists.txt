@@ -6,5 +6,5 @@
 fuzzynav_add_module(tune
   SOURCES parameters.cpp mirror.cpp pool.cpp data.cpp suite_objective.cpp history.cpp optimiser.cpp
           local_search.cpp tune.cpp outputs.cpp report.cpp
-  PUBLIC_DEPS fuzzynav::report fuzzynav::sim fuzzynav::dsl fuzzynav::fuzzy_engine fuzzynav::common
+  PUBLIC_DEPS fuzzynav::experiment fuzzynav::report fuzzynav::sim fuzzynav::dsl fuzzynav::fuzzy_engine fuzzynav::common
   PRIVATE_DEPS Pagmo::pagmo PkgConfig::NLOPT_CXX nlohmann_json::nlohmann_json)

@@ -5,40 +5,11 @@
 #include <cmath>
 #include <limits>
 
-#include "common/text_file.hpp"
+#include "common/csv.hpp"
 
 namespace fuzzynav::tune {
 
 namespace {
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
-
-struct Cell {
-  std::string_view text;
-  std::size_t offset = 0;  // of the cell's first character in the file
-};
-
-// The cells of a line (no quoting beyond one pair of double quotes around a cell).
-void split(std::string_view line, std::size_t line_offset, std::vector<Cell>& cells) {
-  cells.clear();
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    std::string_view raw =
-        line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
-    std::size_t lead = 0;
-    while (lead < raw.size() && (raw[lead] == ' ' || raw[lead] == '\t')) ++lead;
-    std::string_view text = trim(raw);
-    if (text.size() >= 2 && text.front() == '"' && text.back() == '"') text = text.substr(1, text.size() - 2);
-    cells.push_back({text, line_offset + start + lead});
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-}
 
 // A number: decimal or exponent notation, an optional '+', "nan"/"inf" in any case.
 std::optional<double> number(std::string_view text) {
@@ -55,132 +26,134 @@ std::optional<double> number(std::string_view text) {
   return value;
 }
 
-}  // namespace
-
-DataLoad load_data(const std::filesystem::path& file, const fuzzy::EngineModel& model) {
-  const common::TextFile read = common::read_text_file(file, kMaxDataFileBytes, "data file");
-  if (!read.ok()) return {std::nullopt, {*read.error}};
-  return parse_data(read.text, file.string(), model);
-}
-
-DataLoad parse_data(std::string_view text, const std::string& file_name, const fuzzy::EngineModel& model) {
+DataLoad read(const common::CsvFile& csv, const fuzzy::EngineModel& model) {
   DataLoad load;
-  const auto error = [&](std::size_t offset, std::string message) {
-    load.diagnostics.push_back(common::diagnostic_at(text, file_name, offset, std::move(message)));
+  if (!csv.ok()) return {std::nullopt, {*csv.error}};
+  const auto error = [&](const common::CsvRow& row, int column, std::string message) {
+    load.diagnostics.push_back(common::csv_diagnostic(csv, row, column, std::move(message)));
     load.data.reset();
     return std::move(load);
   };
+  if (csv.rows.empty()) {
+    load.diagnostics.push_back(common::diagnostic_at(
+        csv.text, csv.file, 0,
+        "empty file: expected a header row naming the inputs and target outputs, then rows"));
+    return load;
+  }
   DataSet data;
-  data.file = file_name;
+  data.file = csv.file;
   data.input_count = model.inputs.size();
   std::vector<long> column_input, column_target;  // per column: input index or -1; target index or -1
-  std::vector<Cell> cells;
-  bool header = false;
-  std::size_t header_offset = 0;
-  std::size_t at = 0;
-  while (at < text.size()) {
-    const std::size_t end = std::min(text.find('\n', at), text.size());
-    std::string_view line = text.substr(at, end - at);
-    const std::size_t line_offset = at;
-    at = end + 1;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (trim(line).empty() || trim(line).front() == '#') continue;
-    split(line, line_offset, cells);
-    if (!header) {
-      header = true;
-      header_offset = line_offset;
-      std::vector<bool> input_seen(model.inputs.size(), false), output_seen(model.outputs.size(), false);
-      std::vector<std::string> names;
-      for (const auto& v : model.inputs) names.push_back(v.name);
-      for (const auto& v : model.outputs) names.push_back(v.name);
-      for (const Cell& cell : cells) {
-        if (number(cell.text) && !cell.text.empty())
-          return error(cell.offset,
-                       "expected a header row naming the columns (the rulebase's inputs and "
-                       "target outputs), found the number '" +
-                           std::string(cell.text) + "'");
-        long input = -1, output = -1;
-        for (std::size_t i = 0; i < model.inputs.size(); ++i)
-          if (model.inputs[i].name == cell.text) input = static_cast<long>(i);
-        for (std::size_t o = 0; o < model.outputs.size(); ++o)
-          if (model.outputs[o].name == cell.text) output = static_cast<long>(o);
-        if (input >= 0 && input_seen[static_cast<std::size_t>(input)])
-          return error(cell.offset, "input '" + std::string(cell.text) + "' has two columns");
-        if (output >= 0 && output_seen[static_cast<std::size_t>(output)])
-          return error(cell.offset, "output '" + std::string(cell.text) + "' has two columns");
-        if (input >= 0) input_seen[static_cast<std::size_t>(input)] = true;
-        if (output >= 0) output_seen[static_cast<std::size_t>(output)] = true;
-        column_input.push_back(input);
-        column_target.push_back(output >= 0 ? static_cast<long>(data.target_output.size()) : -1);
-        if (output >= 0) data.target_output.push_back(static_cast<std::size_t>(output));
-        if (input < 0 && output < 0) {
-          const std::string suggestion = common::closest_name(cell.text, names);
-          common::Diagnostic d = common::diagnostic_at(
-              text, file_name, cell.offset,
-              "column '" + std::string(cell.text) + "' is neither an input nor an output of the rulebase" +
-                  (suggestion.empty() ? "" : " (did you mean '" + suggestion + "'?)") + "; it is ignored");
-          d.severity = common::Severity::Warning;
-          load.diagnostics.push_back(std::move(d));
-        }
-      }
-      std::string missing;
-      for (std::size_t i = 0; i < model.inputs.size(); ++i)
-        if (!input_seen[i]) missing += (missing.empty() ? "'" : ", '") + model.inputs[i].name + "'";
-      if (!missing.empty())
-        return error(line_offset, "the header has no column for the input" +
-                                      std::string(missing.find(',') == std::string::npos ? " " : "s ") +
-                                      missing +
-                                      ": add a column for each (every input needs a value in every row)");
-      if (data.target_output.empty()) {
-        std::string outputs;
-        for (const auto& o : model.outputs) outputs += (outputs.empty() ? "" : ", ") + o.name;
-        return error(line_offset, "no target column: the header names none of the rulebase's outputs (" +
-                                      outputs + "); add a column of target values for at least one");
-      }
-      continue;
+
+  // The header: the inputs (all of them) and the targets (some outputs), in any order.
+  const common::CsvRow& header = csv.rows.front();
+  std::vector<bool> input_seen(model.inputs.size(), false), output_seen(model.outputs.size(), false);
+  std::vector<std::string> names;
+  for (const auto& v : model.inputs) names.push_back(v.name);
+  for (const auto& v : model.outputs) names.push_back(v.name);
+  for (const common::CsvCell& cell : header.cells) {
+    if (number(cell.text) && !cell.text.empty())
+      return error(
+          header, cell.column,
+          "expected a header row naming the columns (the rulebase's inputs and target outputs), found "
+          "the number '" +
+              cell.text + "'");
+    long input = -1, output = -1;
+    for (std::size_t i = 0; i < model.inputs.size(); ++i)
+      if (model.inputs[i].name == cell.text) input = static_cast<long>(i);
+    for (std::size_t o = 0; o < model.outputs.size(); ++o)
+      if (model.outputs[o].name == cell.text) output = static_cast<long>(o);
+    if (input >= 0 && input_seen[static_cast<std::size_t>(input)])
+      return error(header, cell.column, "input '" + cell.text + "' has two columns");
+    if (output >= 0 && output_seen[static_cast<std::size_t>(output)])
+      return error(header, cell.column, "output '" + cell.text + "' has two columns");
+    if (input >= 0) input_seen[static_cast<std::size_t>(input)] = true;
+    if (output >= 0) output_seen[static_cast<std::size_t>(output)] = true;
+    column_input.push_back(input);
+    column_target.push_back(output >= 0 ? static_cast<long>(data.target_output.size()) : -1);
+    if (output >= 0) data.target_output.push_back(static_cast<std::size_t>(output));
+    if (input < 0 && output < 0) {
+      const std::string suggestion = common::closest_name(cell.text, names);
+      common::Diagnostic d = common::csv_diagnostic(
+          csv, header, cell.column,
+          "column '" + cell.text + "' is neither an input nor an output of the rulebase" +
+              (suggestion.empty() ? "" : " (did you mean '" + suggestion + "'?)") + "; it is ignored");
+      d.severity = common::Severity::Warning;
+      load.diagnostics.push_back(std::move(d));
     }
-    if (cells.size() != column_input.size()) {
-      const std::size_t offset =
-          cells.size() > column_input.size() ? cells[column_input.size()].offset : line_offset + line.size();
-      return error(offset, "expected " + std::to_string(column_input.size()) +
-                               " values (as the header), found " + std::to_string(cells.size()));
+  }
+  std::string missing;
+  for (std::size_t i = 0; i < model.inputs.size(); ++i)
+    if (!input_seen[i]) missing += (missing.empty() ? "'" : ", '") + model.inputs[i].name + "'";
+  if (!missing.empty())
+    return error(header, 1,
+                 "the header has no column for the input" +
+                     std::string(missing.find(',') == std::string::npos ? " " : "s ") + missing +
+                     ": add a column for each (every input needs a value in every row)");
+  if (data.target_output.empty()) {
+    std::string outputs;
+    for (const auto& o : model.outputs) outputs += (outputs.empty() ? "" : ", ") + o.name;
+    return error(header, 1,
+                 "no target column: the header names none of the rulebase's outputs (" + outputs +
+                     "); add a column of target values for at least one");
+  }
+
+  // The rows: one sample each.
+  for (std::size_t k = 1; k < csv.rows.size(); ++k) {
+    const common::CsvRow& row = csv.rows[k];
+    if (row.cells.size() != column_input.size()) {
+      const int column = row.cells.size() > column_input.size() ? row.cells[column_input.size()].column
+                                                                : static_cast<int>(row.length + 1);
+      return error(row, column,
+                   "expected " + std::to_string(column_input.size()) + " values (as the header), found " +
+                       std::to_string(row.cells.size()));
     }
-    const std::size_t row = data.rows++;
+    const std::size_t r = data.rows++;
     data.inputs.resize(data.rows * data.input_count, 0.0);
     data.targets.resize(data.rows * data.target_output.size(), std::numeric_limits<double>::quiet_NaN());
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      const Cell& cell = cells[c];
+    for (std::size_t c = 0; c < row.cells.size(); ++c) {
+      const common::CsvCell& cell = row.cells[c];
       if (column_input[c] < 0 && column_target[c] < 0) continue;
       const bool target = column_target[c] >= 0;
-      std::optional<double> value =
+      const std::optional<double> value =
           cell.text.empty() && target ? std::optional(std::nan("")) : number(cell.text);
+      const std::string& name =
+          target ? model.outputs[data.target_output[static_cast<std::size_t>(column_target[c])]].name
+                 : model.inputs[static_cast<std::size_t>(column_input[c])].name;
       if (!value)
         return error(
-            cell.offset,
-            "'" + std::string(cell.text) + "' is not a number (" + (target ? "target" : "input") + " '" +
-                (target ? model.outputs[data.target_output[static_cast<std::size_t>(column_target[c])]].name
-                        : model.inputs[static_cast<std::size_t>(column_input[c])].name) +
-                "')");
+            row, cell.column,
+            "'" + cell.text + "' is not a number (" + (target ? "target" : "input") + " '" + name + "')");
       if (!target) {
         if (!std::isfinite(*value))
-          return error(cell.offset, "input values must be finite, found '" + std::string(cell.text) + "'");
-        data.inputs[row * data.input_count + static_cast<std::size_t>(column_input[c])] = *value;
+          return error(row, cell.column, "input values must be finite, found '" + cell.text + "'");
+        data.inputs[r * data.input_count + static_cast<std::size_t>(column_input[c])] = *value;
       } else {
         if (std::isinf(*value))
-          return error(cell.offset, "a target must be a finite number, or empty / nan for none; found '" +
-                                        std::string(cell.text) + "'");
-        data.targets[row * data.target_output.size() + static_cast<std::size_t>(column_target[c])] = *value;
+          return error(
+              row, cell.column,
+              "a target must be a finite number, or empty / nan for none; found '" + cell.text + "'");
+        data.targets[r * data.target_output.size() + static_cast<std::size_t>(column_target[c])] = *value;
         data.target_cells += std::isfinite(*value) ? 1 : 0;
       }
     }
   }
-  if (!header)
-    return error(0, "empty file: expected a header row naming the inputs and target outputs, then rows");
   if (data.target_cells == 0)
-    return error(header_offset, "no target value: every target cell is empty or nan (" +
-                                    std::to_string(data.rows) + " rows)");
+    return error(
+        header, 1,
+        "no target value: every target cell is empty or nan (" + std::to_string(data.rows) + " rows)");
   load.data = std::move(data);
   return load;
+}
+
+}  // namespace
+
+DataLoad load_data(const std::filesystem::path& file, const fuzzy::EngineModel& model) {
+  return read(common::read_csv_file(file, kMaxDataFileBytes, "data file"), model);
+}
+
+DataLoad parse_data(std::string_view text, const std::string& file_name, const fuzzy::EngineModel& model) {
+  return read(common::parse_csv(std::string(text), file_name), model);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -22,6 +22,7 @@
 #include <string_view>
 #include <vector>
 
+#include "common/csv.hpp"
 #include "common/diagnostic.hpp"
 #include "fuzzy_engine/engine.hpp"
 #include "fuzzy_engine/model.hpp"
@@ -29,7 +30,7 @@
 
 namespace fuzzynav::tune {
 
-inline constexpr std::size_t kMaxDataFileBytes = 64u << 20;  // as eval --csv
+inline constexpr std::size_t kMaxDataFileBytes = common::kMaxCsvFileBytes;  // 64 MiB, as eval --csv
 inline constexpr std::size_t kChunkRows = 256;
 
 struct DataSet {
@@ -51,7 +52,8 @@ struct DataLoad {
 // header, a column named twice, an input without a column, no output column ("no target
 // column"), a row with too few or too many cells, a cell that is not a number, an input that is
 // not finite, an infinite target, no finite target at all. A column that is neither an input nor
-// an output is a warning (ignored). Blank lines and lines starting with '#' are skipped.
+// an output is a warning (ignored). The CSV dialect is common/csv.hpp's (quoted cells, a BOM,
+// CRLF, blank lines skipped), as eval --csv reads it.
 DataLoad load_data(const std::filesystem::path& file, const fuzzy::EngineModel& model);
 DataLoad parse_data(std::string_view text, const std::string& file_name, const fuzzy::EngineModel& model);
 

@@ -156,9 +156,10 @@ MirrorTies mirror_ties(const EngineModel& model, std::span<const Parameter> para
   if (!symmetry.unmirrored_rules.empty()) {
     std::string list;
     for (const auto& r : symmetry.unmirrored_rules) list += (list.empty() ? "" : ", ") + fuzzy::rule_label(r);
-    ties.warnings.push_back("--mirror: rule" + std::string(symmetry.unmirrored_rules.size() == 1 ? " " : "s ") + list +
-                            " have no mirror image: the tuned rulebase ties every mirrored parameter but keeps "
-                            "that asymmetry of the rules");
+    ties.warnings.push_back(
+        "--mirror: rule" + std::string(symmetry.unmirrored_rules.size() == 1 ? " " : "s ") + list +
+        " have no mirror image: the tuned rulebase ties every mirrored parameter but keeps "
+        "that asymmetry of the rules");
   }
   const auto asymmetric_at_start = [&](const fuzzy::RuleRef& r) {
     return std::find(symmetry.unmirrored_rules.begin(), symmetry.unmirrored_rules.end(), r) !=

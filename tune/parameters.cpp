@@ -173,6 +173,31 @@ struct Bounds {
   double lower, upper;
 };
 
+// 10^d for 6 significant decimals of the parameter's scale (its variable's range width; its own
+// value for slopes and Linear coefficients), or 0: no rounding (no finite scale).
+double rounding_scale_of(const Parameter& p) {
+  double scale = p.scale;
+  if (p.kind == ParameterKind::Slope || p.kind == ParameterKind::Coefficient)
+    scale = std::max(std::fabs(p.value), 1e-300);
+  if (!std::isfinite(scale) || !(scale > 0)) return 0.0;
+  const int decimals = std::clamp(6 - static_cast<int>(std::floor(std::log10(scale))), 0, 15);
+  return std::pow(10.0, decimals);
+}
+
+// Bounds on that grid (nearest: monotone, so they still hold the start, which is on it, and
+// stay inside a range whose ends are on it), so that they print as they were meant: 1.6, not
+// 1.6000000000000001.
+void round_bounds(Parameter& p) {
+  const double r = rounding_scale_of(p);
+  if (r == 0.0 || p.lower == p.upper) return;
+  const double lower = std::round(p.lower * r) / r, upper = std::round(p.upper * r) / r;
+  if (lower <= p.value && p.value <= upper && lower < upper &&
+      (p.kind != ParameterKind::Width || lower > 0)) {
+    p.lower = lower + 0.0;
+    p.upper = upper + 0.0;
+  }
+}
+
 Bounds default_bounds(ParameterKind kind, double v, double minimum, double maximum, double fraction) {
   const double width = maximum - minimum;
   if (!std::isfinite(v)) return {v, v};
@@ -223,6 +248,7 @@ void add_variable_parameters(std::vector<Parameter>& out, const Variable& var, P
       const Bounds b = default_bounds(p.kind, p.value, var.minimum, var.maximum, fraction);
       p.lower = b.lower;
       p.upper = b.upper;
+      round_bounds(p);
       out.push_back(std::move(p));
     }
   }
@@ -270,6 +296,7 @@ std::vector<Parameter> list_parameters(const EngineModel& model, double fraction
       const Bounds bounds = default_bounds(p.kind, p.value, 0.0, 1.0, fraction);
       p.lower = bounds.lower;
       p.upper = bounds.upper;
+      round_bounds(p);
       out.push_back(std::move(p));
     }
   return out;
@@ -313,16 +340,6 @@ bool glob_matches(std::string_view pattern, std::string_view name) {
 
 // ---------------------------------------------------------------------------------------------
 // The search space
-
-namespace {
-
-int rounding_decimals(double scale) {
-  if (!std::isfinite(scale) || !(scale > 0)) return -1;
-  const int decimals = 6 - static_cast<int>(std::floor(std::log10(scale)));
-  return std::clamp(decimals, 0, 15);
-}
-
-}  // namespace
 
 ParameterSpace::ParameterSpace(const EngineModel& model, const SpaceOptions& options) : base_(model) {
   if (!(options.bounds_fraction > 0) || !std::isfinite(options.bounds_fraction))
@@ -407,13 +424,7 @@ ParameterSpace::ParameterSpace(const EngineModel& model, const SpaceOptions& opt
   // Rounding: 6 significant decimals of the variable's range (of the value itself for slopes
   // and Linear coefficients).
   rounding_scale_.assign(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    double scale = parameters_[i].scale;
-    if (parameters_[i].kind == ParameterKind::Slope || parameters_[i].kind == ParameterKind::Coefficient)
-      scale = std::max(std::fabs(start_values_[i]), 1e-300);
-    const int decimals = rounding_decimals(scale);
-    if (decimals >= 0) rounding_scale_[i] = std::pow(10.0, decimals);
-  }
+  for (std::size_t i = 0; i < n; ++i) rounding_scale_[i] = rounding_scale_of(parameters_[i]);
 
   // Order constraints, each as the start has it: within each term (with a gap, so that a
   // triangle or a ramp never collapses to a point), then across the terms of each variable by
@@ -652,8 +663,8 @@ std::optional<std::string> ParameterSpace::violation(std::span<const double> val
     const double slack = c.gap > 0 ? 2 * step + 1e-12 * std::fabs(values[c.upper]) : 0.0;
     if (!(values[c.upper] - values[c.lower] >= c.gap - slack))
       return parameters_[c.lower].name + " = " + number_text(values[c.lower]) + " and " +
-             parameters_[c.upper].name + " = " + number_text(values[c.upper]) + " are not in order (at least " +
-             number_text(c.gap) + " apart)";
+             parameters_[c.upper].name + " = " + number_text(values[c.upper]) +
+             " are not in order (at least " + number_text(c.gap) + " apart)";
     if (c.gap > 0 && !(values[c.upper] > values[c.lower]))
       return parameters_[c.lower].name + " and " + parameters_[c.upper].name + " collapsed to one point";
   }

@@ -180,7 +180,7 @@ class ParameterSpace {
   std::vector<OrderConstraint> edges_;
   // The forward pass: parameters in topological order, each with its predecessors.
   std::vector<std::size_t> order_;
-  std::vector<std::size_t> predecessor_start_;  // CSR over order_ positions
+  std::vector<std::size_t> predecessor_start_;                // CSR over order_ positions
   std::vector<std::pair<std::size_t, double>> predecessors_;  // (parameter, gap)
   // Mirror image of each parameter (index, sign); empty without a mirror.
   std::vector<std::pair<std::size_t, double>> mirror_;

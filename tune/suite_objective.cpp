@@ -29,8 +29,8 @@ std::vector<std::string> suite_metric_names(const SuiteSetup& setup) {
   std::vector<std::string> names;
   if (setup.worlds.empty() || setup.runs.empty()) return names;
   // A record of an empty run has every field a record has (regions aside).
-  const std::string line = sim::run_record_line(setup.worlds[setup.runs.front().world], setup.runs.front(),
-                                                sim::Metrics{}, setup.context);
+  const std::string line = experiment::run_record_line(setup.worlds[setup.runs.front().world],
+                                                       setup.runs.front(), sim::Metrics{}, setup.context);
   const nlohmann::ordered_json record = nlohmann::ordered_json::parse(line);
   for (const auto& [name, value] : record.items())
     if ((value.is_number() || value.is_boolean() || value.is_null()) && !sim::is_wall_clock_metric(name) &&
@@ -68,7 +68,7 @@ std::vector<std::vector<double>> SuiteObjective::evaluate(std::span<const fuzzy:
   const SuiteSetup& s = *setup_;
   const std::size_t runs = s.runs.size(), count = metrics_.size();
   std::vector<std::unique_ptr<fuzzy::Evaluator>> navigators;
-  std::vector<sim::BatchContext> contexts;
+  std::vector<experiment::BatchContext> contexts;
   navigators.reserve(models.size());
   contexts.reserve(models.size());
   for (const fuzzy::EngineModel* model : models) {
@@ -80,11 +80,11 @@ std::vector<std::vector<double>> SuiteObjective::evaluate(std::span<const fuzzy:
   std::vector<double> values(models.size() * runs * count, std::numeric_limits<double>::quiet_NaN());
   pool.for_each(models.size() * runs, [&](std::size_t task, unsigned) {
     const std::size_t c = task / runs, r = task % runs;
-    const sim::BatchRun& run = s.runs[r];
+    const experiment::BatchRun& run = s.runs[r];
     const sim::SuiteWorld& world = s.worlds[run.world];
-    const sim::RunResult result = sim::run_one(world, run, contexts[c], false);
+    const sim::RunResult result = experiment::run_one(world, run, contexts[c], false);
     const nlohmann::json record =
-        nlohmann::json::parse(sim::run_record_line(world, run, result.metrics, contexts[c]));
+        nlohmann::json::parse(experiment::run_record_line(world, run, result.metrics, contexts[c]));
     for (std::size_t m = 0; m < count; ++m) {
       const std::string& name = metrics_[m];
       double& out = values[task * count + m];

@@ -1,8 +1,9 @@
 // The suite objective of `fuzzynav tune --suite SUITE.json` (docs/tuning.md): each candidate
 // rulebase is benchmarked over the suite's runs exactly as `fuzzynav bench` runs them (the same
-// worlds, scenarios, controllers, friction values, engine and integrator; each run through
-// sim::run_one, its record made by sim::run_record_line, the line runs.jsonl would get), and a
-// metric is the mean over the runs of a numeric field of those records.
+// worlds, scenarios, controllers, friction values, engine, integrator and navigator: the
+// experiment runner's plan_bench and context; each run through experiment::run_one, its record
+// made by experiment::run_record_line, the line runs.jsonl would get), and a metric is the mean
+// over the runs of a numeric field of those records.
 //
 // Metrics: any numeric (or boolean: 0/1) field of a runs.jsonl record: score, success,
 // trip_time_s, rms_jerk, energy_j, collisions, min_clearance_m, path_length_m, ... A field that
@@ -23,20 +24,22 @@
 #include <vector>
 
 #include "fuzzy_engine/model.hpp"
-#include "sim/batch.hpp"
+#include "experiment/runner.hpp"
 #include "sim/suite.hpp"
 #include "tune/pool.hpp"
 
 namespace fuzzynav::tune {
 
-// What the runs of a suite share, as `bench` sets it up (apps load it with the bench's
-// loader). The worlds must outlive the objective; `context.navigator` is not used (each
-// candidate gets its own evaluator) and `context.vehicle` must outlive it too.
+// What the runs of a suite share, as `bench` sets them up (experiment::load_bench_inputs and
+// plan_bench). `context.navigator` is not used (each candidate gets its own evaluator of its
+// model); what the context points to (vehicle, navigation) must outlive the objective. The
+// candidates keep the rulebase's variables, so the navigator bound to the start's rulebase
+// (`context.navigation`) serves them all.
 struct SuiteSetup {
   std::string name;  // the suite's name
   std::vector<sim::SuiteWorld> worlds;
-  std::vector<sim::BatchRun> runs;
-  sim::BatchContext context;
+  std::vector<experiment::BatchRun> runs;
+  experiment::BatchContext context;
   std::string engine = "native";  // the evaluator backend of every run
 };
 

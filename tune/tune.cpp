@@ -11,8 +11,9 @@
 #include <ostream>
 
 #include "fuzzy_engine/engine.hpp"
-#include "sim/batch.hpp"
-#include "sim/output.hpp"
+#include "common/output.hpp"
+#include "experiment/directory.hpp"
+#include "experiment/records.hpp"
 #include "tune/detail/outputs.hpp"
 #include "tune/pool.hpp"
 
@@ -128,19 +129,20 @@ std::string number_text(double value) {
 }
 
 std::uint64_t hash_data(const DataSet& d, std::uint64_t h) {
-  h = sim::fnv1a64(
+  h = experiment::fnv1a64(
       std::string_view(reinterpret_cast<const char*>(d.inputs.data()), d.inputs.size() * sizeof(double)), h);
-  h = sim::fnv1a64(
+  h = experiment::fnv1a64(
       std::string_view(reinterpret_cast<const char*>(d.targets.data()), d.targets.size() * sizeof(double)),
       h);
-  for (std::size_t o : d.target_output) h = sim::fnv1a64(std::to_string(o) + ",", h);
+  for (std::size_t o : d.target_output) h = experiment::fnv1a64(std::to_string(o) + ",", h);
   return h;
 }
 
 std::uint64_t hash_suite(const SuiteSetup& s, std::uint64_t h) {
-  h = sim::fnv1a64(s.name + "|" + s.engine + "|" + s.context.fingerprint_inputs, h);
-  for (const sim::BatchRun& run : s.runs)
-    h = sim::fnv1a64(run.key + "=" + sim::run_fingerprint(s.worlds[run.world], run, s.context) + "\n", h);
+  h = experiment::fnv1a64(s.name + "|" + s.engine + "|" + s.context.fingerprint_inputs, h);
+  for (const experiment::BatchRun& run : s.runs)
+    h = experiment::fnv1a64(
+        run.key + "=" + experiment::run_fingerprint(s.worlds[run.world], run, s.context) + "\n", h);
   return h;
 }
 
@@ -148,26 +150,26 @@ std::uint64_t hash_suite(const SuiteSetup& s, std::uint64_t h) {
 std::string inputs_fingerprint(const TuneRequest& r, const ParameterSpace& space,
                                const OptimiserSettings& settings,
                                const std::vector<ObjectiveSpec>& objectives) {
-  std::uint64_t h = sim::fnv1a64("fuzzynav tune 1\n");
+  std::uint64_t h = experiment::fnv1a64("fuzzynav tune 1\n");
   const dsl::WriteResult json = dsl::write_rulebase(r.model, dsl::Format::Json);
-  h = sim::fnv1a64(json.text ? *json.text : r.rulebase, h);
+  h = experiment::fnv1a64(json.text ? *json.text : r.rulebase, h);
   for (std::size_t i = 0; i < space.parameters().size(); ++i) {
     const Parameter& p = space.parameters()[i];
-    h = sim::fnv1a64(p.name + (space.is_free(i) ? " free " : " fixed ") + number_text(p.lower) + " " +
-                         number_text(p.upper) + "\n",
-                     h);
+    h = experiment::fnv1a64(p.name + (space.is_free(i) ? " free " : " fixed ") + number_text(p.lower) + " " +
+                                number_text(p.upper) + "\n",
+                            h);
   }
-  h = sim::fnv1a64(space.mirror_description() + "\n", h);
+  h = experiment::fnv1a64(space.mirror_description() + "\n", h);
   for (const ObjectiveSpec& o : objectives)
-    h = sim::fnv1a64(o.metric + (o.maximize ? " max\n" : " min\n"), h);
-  h = sim::fnv1a64(settings.method + " " + std::to_string(settings.population) + " " +
-                       std::to_string(settings.seed) + " " + std::to_string(settings.budget) + " " +
-                       std::to_string(r.patience) + "\n",
-                   h);
+    h = experiment::fnv1a64(o.metric + (o.maximize ? " max\n" : " min\n"), h);
+  h = experiment::fnv1a64(settings.method + " " + std::to_string(settings.population) + " " +
+                              std::to_string(settings.seed) + " " + std::to_string(settings.budget) + " " +
+                              std::to_string(r.patience) + "\n",
+                          h);
   if (r.data) h = hash_data(*r.data, h);
-  if (r.validation_data) h = hash_data(*r.validation_data, sim::fnv1a64("validation\n", h));
+  if (r.validation_data) h = hash_data(*r.validation_data, experiment::fnv1a64("validation\n", h));
   if (r.suite) h = hash_suite(*r.suite, h);
-  if (r.validation_suite) h = hash_suite(*r.validation_suite, sim::fnv1a64("validation\n", h));
+  if (r.validation_suite) h = hash_suite(*r.validation_suite, experiment::fnv1a64("validation\n", h));
   return hex(h);
 }
 
@@ -321,7 +323,7 @@ class Recorder {
   std::size_t objectives_;
   Pool& pool_;
   std::vector<HistoryEntry> memo_;
-  sim::RunsAppender appender_;
+  experiment::RunsAppender appender_;
   std::string inputs_;
   std::vector<std::size_t> free_;
   std::size_t count_ = 0, made_ = 0, resumed_ = 0;
@@ -487,6 +489,14 @@ std::optional<TuneResult> run_tune(const TuneRequest& request, std::ostream& err
   // The output directory: a new one, or the run to resume.
   const std::filesystem::path history_file = request.out / "history.jsonl";
   const std::filesystem::path validation_file = request.out / "validation.jsonl";
+  // One writer at a time (the bench's lock: a second tune, bench or sweep into DIR is refused).
+  std::string lock_error;
+  std::optional<experiment::DirectoryLock> lock =
+      experiment::DirectoryLock::acquire(request.out, experiment::command_description(), lock_error);
+  if (!lock) {
+    err << lock_error << "\n";
+    return std::nullopt;
+  }
   std::error_code exists_error;
   if (std::filesystem::exists(history_file, exists_error) && !request.resume) {
     err << history_file.string()
@@ -511,7 +521,8 @@ std::optional<TuneResult> run_tune(const TuneRequest& request, std::ostream& err
     if (memo.truncated_tail)
       err << history_file.string() << ": note: ignoring its truncated last line (an evaluation cut short)\n";
   }
-  sim::ensure_directory(request.out);
+  common::ensure_directory(request.out);
+  lock->keep();  // history.jsonl is written from here on
 
   Pool pool(request.jobs);
   result.threads = pool.threads();
@@ -704,16 +715,17 @@ std::optional<TuneResult> run_tune(const TuneRequest& request, std::ostream& err
   // The outputs.
   const detail::RunView view{request, result, space, tuned_model};
   result.tuned_file = "tuned" + std::string(dsl::extension_of(request.format));
-  sim::write_file_atomic(request.out / result.tuned_file,
-                         detail::rulebase_text(tuned_model, request.format, request, result, result.tuned));
+  common::write_file_atomic(
+      request.out / result.tuned_file,
+      detail::rulebase_text(tuned_model, request.format, request, result, result.tuned));
   for (const ParetoMember& m : result.pareto)
-    sim::write_file_atomic(request.out / m.file,
-                           detail::rulebase_text(space.model_for(result.history[m.evaluation].values),
-                                                 request.format, request, result, m.evaluation));
+    common::write_file_atomic(request.out / m.file,
+                              detail::rulebase_text(space.model_for(result.history[m.evaluation].values),
+                                                    request.format, request, result, m.evaluation));
   if (!result.pareto.empty())
-    sim::write_file_atomic(request.out / "pareto.jsonl", detail::pareto_jsonl(view));
-  sim::write_file_atomic(request.out / "tune.json", detail::tune_json(view));
-  sim::write_file_atomic(request.out / "report.html", detail::report_html(view));
+    common::write_file_atomic(request.out / "pareto.jsonl", detail::pareto_jsonl(view));
+  common::write_file_atomic(request.out / "tune.json", detail::tune_json(view));
+  common::write_file_atomic(request.out / "report.html", detail::report_html(view));
   return result;
 }
 

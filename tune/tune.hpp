@@ -126,7 +126,7 @@ struct TuneResult {
 };
 
 // Runs the search and writes DIR. Throws TuneError (usage or input errors not found earlier),
-// sim::OutputError when an output cannot be written. nullopt after printing to `err` why the
+// common::OutputError when an output cannot be written. nullopt after printing to `err` why the
 // run cannot start (DIR holds another run, a history that does not fit).
 std::optional<TuneResult> run_tune(const TuneRequest& request, std::ostream& err);
 

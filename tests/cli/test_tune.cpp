@@ -63,17 +63,18 @@ TEST_CASE("tune --list-parameters: NAME VALUE LOWER UPPER, one line each", "[cli
   CHECK_THAT(r.out, Catch::Contains("\nspeed.HIGH.mean 1.3 -0.7 3\n"));
   CHECK_THAT(r.out, Catch::Contains("\nrule.13.weight 1 0.5 1\n"));
   // With globs: only what they free, with the bounds the search uses.
-  const auto speed = run_fuzzynav({"tune", kRulebase, "--list-parameters", "--free", "speed.*", "--fix", "*.height",
-                                   "--bounds", "0.1"});
+  const auto speed = run_fuzzynav(
+      {"tune", kRulebase, "--list-parameters", "--free", "speed.*", "--fix", "*.height", "--bounds", "0.1"});
   REQUIRE(speed.exit_code == 0);
   CHECK(std::count(speed.out.begin(), speed.out.end(), '\n') == 10);
-  CHECK_THAT(speed.out, Catch::Contains("speed.HIGH.mean 1.3 1 1.6\n"));
+  CHECK_THAT(speed.out, Catch::Contains("speed.HIGH.mean 1.3 0.9 1.7\n"));  // 1.3 -+ 0.1 x 4
 }
 
 TEST_CASE("tune --suite: the tuned rulebase measures under bench as tune measured it", "[cli][tune][suite]") {
   const fs::path out = fresh_directory("tune", "suite");
-  const auto r = run_fuzzynav({"tune", kRulebase, "--suite", kSuite, "--free", "speed.*", "--fix", "*.height",
-                               "--minimize", "trip_time_s", "--budget", "20", "--jobs", "2", "-o", out.string()});
+  const auto r =
+      run_fuzzynav({"tune", kRulebase, "--suite", kSuite, "--free", "speed.*", "--fix", "*.height",
+                    "--minimize", "trip_time_s", "--budget", "20", "--jobs", "2", "-o", out.string()});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Contains("runs/s"));
@@ -84,8 +85,8 @@ TEST_CASE("tune --suite: the tuned rulebase measures under bench as tune measure
   CHECK(tune["evaluations"].get<int>() <= 20);
   CHECK(tune["keep"][0]["metric"] == "success");
 
-  const auto bench = run_fuzzynav({"bench", kSuite, "--rulebase", (out / "tuned.fll").string(), "--quiet", "-o",
-                                   (out / "bench").string()});
+  const auto bench = run_fuzzynav({"bench", kSuite, "--rulebase", (out / "tuned.fll").string(), "--quiet",
+                                   "-o", (out / "bench").string()});
   REQUIRE(bench.exit_code == 0);
   double success = 0, score = 0, runs = 0;
   std::istringstream records(slurp(out / "bench" / "runs.jsonl"));
@@ -104,8 +105,8 @@ TEST_CASE("tune --suite: the tuned rulebase measures under bench as tune measure
 TEST_CASE("tune --data: a CSV of the rulebase's own outputs costs 0 at the start", "[cli][tune][data]") {
   const fs::path out = fresh_directory("tune", "data");
   const fs::path data = data_file(out);
-  const auto r = run_fuzzynav({"tune", kRulebase, "--data", data.string(), "--free", "speed.HIGH.*", "--budget",
-                               "30", "--quiet", "-o", (out / "run").string()});
+  const auto r = run_fuzzynav({"tune", kRulebase, "--data", data.string(), "--free", "speed.HIGH.*",
+                               "--budget", "30", "--quiet", "-o", (out / "run").string()});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const nlohmann::json tune = nlohmann::json::parse(slurp(out / "run" / "tune.json"));
@@ -134,17 +135,26 @@ TEST_CASE("tune: bad specs are usage errors (2) or input errors (1), never a cra
         "cmaes", "-o", o},
        2,
        "optimises one objective"},
-      {{"tune", kRulebase, "--suite", kSuite, "--minimize", "trip_time", "-o", o}, 2, "did you mean 'trip_time_s'?"},
+      {{"tune", kRulebase, "--suite", kSuite, "--minimize", "trip_time", "-o", o},
+       2,
+       "did you mean 'trip_time_s'?"},
       {{"tune", kRulebase, "--suite", kSuite, "--minimize", "wall_time_s", "-o", o}, 2, "computer's clock"},
       {{"tune", kRulebase, "--data", d, "--minimize", "score", "-o", o}, 2, "is not an objective of --data"},
       {{"tune", kRulebase, "--data", d, "--bounds", "-1", "-o", o}, 2, "--bounds"},
       {{"tune", kRulebase, "--data", d, "--seed", "-1", "-o", o}, 2, "--seed"},
       {{"tune", kRulebase, "--data", d, "--validate", kSuite, "-o", o}, 2, "--validate takes a CSV file"},
-      {{"tune", kRulebase, "--suite", kSuite, "--mu", "3", "-o", o}, 2, "--mu must be a friction coefficient"},
+      {{"tune", kRulebase, "--suite", kSuite, "--mu", "3", "-o", o},
+       2,
+       "--mu must be a friction coefficient"},
       {{"tune", kRulebase, "--data", d, "--controllers", "kinematic", "-o", o}, 2, "need --suite"},
-      {{"tune", kRulebase, "--suite", kSuite, "--navigator", "nav.json", "-o", o}, 2, "--navigator"},
+      {{"tune", kRulebase, "--data", d, "--navigator", "scenarios/navigators/paper.json", "-o", o},
+       2,
+       "--navigator chooses how a suite's runs sense and drive"},
+      {{"tune", kRulebase, "--suite", kSuite, "--navigator", "missing.json", "-o", o}, 1, "missing.json"},
       {{"tune", kRulebase, "--data", d, "--free", "sped.*", "-o", o}, 1, "did you mean 'speed.*'?"},
-      {{"tune", kRulebase, "--data", d, "--free", "speed.*", "--fix", "speed.*", "-o", o}, 1, "nothing to tune"},
+      {{"tune", kRulebase, "--data", d, "--free", "speed.*", "--fix", "speed.*", "-o", o},
+       1,
+       "nothing to tune"},
       {{"tune", kRulebase, "--data", d, "--mirror", "-o", o}, 1, "--mirror needs a mirror map"},
       {{"tune", kRulebase, "--data", "tests/tune/data/errors/no_target.csv", "-o", o},
        1,

@@ -80,7 +80,10 @@ TEST_CASE("validate: missing, binary and unknown-format files are invalid input,
     const auto r = run_fuzzynav({"validate", file});
     CHECK(r.exit_code == 1);
     CHECK(r.signal == 0);
-    CHECK(r.err.rfind(file + ": error: ", 0) == 0);
+    // "FILE: error: " or, where the defect has a position (the binary file's NUL byte),
+    // "FILE:LINE:COL: error: ".
+    CHECK(r.err.rfind(file + ":", 0) == 0);
+    CHECK(r.err.find(": error: ") != std::string::npos);
   }
 }
 
@@ -101,7 +104,8 @@ TEST_CASE("validate --coverage: a negative seed or sample count is a usage error
         run_fuzzynav({"validate", "tests/cli/data/rodic_mester_frozen.fll", "--coverage", flag, "-1"});
     INFO(flag << ": " << r.err);
     CHECK(r.exit_code == 2);
-    CHECK(r.err.find("fuzzynav validate: error: " + flag + ": must be a whole number >= 0, got -1") !=
-          std::string::npos);
+    // "must be a whole number >= 0" or, for a count with limits, "... from MIN to MAX".
+    CHECK(r.err.find("fuzzynav validate: error: " + flag + ": must be a whole number ") != std::string::npos);
+    CHECK(r.err.find(", got -1") != std::string::npos);
   }
 }

@@ -12,11 +12,14 @@
 
 namespace fuzzynav::test {
 
-std::string source_path(const std::string& relative) { return std::string(FUZZYNAV_SOURCE_DIR) + "/" + relative; }
+std::string source_path(const std::string& relative) {
+  return std::string(FUZZYNAV_SOURCE_DIR) + "/" + relative;
+}
 
 fuzzy::EngineModel load_model(const std::string& relative) {
   const dsl::LoadResult loaded = dsl::load_rulebase(source_path(relative));
-  if (!loaded.model) throw std::runtime_error("cannot load " + relative + ": " + dsl::format(loaded.diagnostics));
+  if (!loaded.model)
+    throw std::runtime_error("cannot load " + relative + ": " + dsl::format(loaded.diagnostics));
   return *loaded.model;
 }
 
@@ -28,8 +31,8 @@ std::string read_text(const std::filesystem::path& file) {
 }
 
 std::filesystem::path scratch_directory(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("fuzzynav_test_tune_" + std::to_string(::getpid()) + "_" + name);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("fuzzynav_test_tune_" + std::to_string(::getpid()) + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -47,7 +50,8 @@ tune::DataSet make_data(const fuzzy::EngineModel& truth, std::size_t rows, std::
   std::vector<double> inputs(truth.inputs.size()), outputs(truth.outputs.size());
   for (std::size_t r = 0; r < rows; ++r) {
     for (std::size_t i = 0; i < inputs.size(); ++i)
-      inputs[i] = std::uniform_real_distribution<double>(truth.inputs[i].minimum, truth.inputs[i].maximum)(random);
+      inputs[i] =
+          std::uniform_real_distribution<double>(truth.inputs[i].minimum, truth.inputs[i].maximum)(random);
     workspace.reset();
     fuzzy::evaluate(engine, inputs, workspace, outputs);
     data.inputs.insert(data.inputs.end(), inputs.begin(), inputs.end());

@@ -56,7 +56,7 @@ GOLDEN_DATA("no_target_value.csv", "every target empty or nan")
 GOLDEN_DATA("misspelt_target.csv", "a misspelt target column: a warning with a suggestion, then no target")
 GOLDEN_DATA("empty.csv", "an empty file")
 GOLDEN_DATA("infinite_target.csv", "an infinite target")
-GOLDEN_DATA("ignored_column.csv", "comments, blank lines, an extra column (a warning), an empty target")
+GOLDEN_DATA("ignored_column.csv", "a blank line, an extra column (a warning), an empty target")
 
 TEST_CASE("DATA.csv: columns in any order, extra columns ignored, empty targets skipped", "[tune][data]") {
   const std::string text =
@@ -145,13 +145,13 @@ TEST_CASE("the cost has the same bits at any thread count and batch size", "[tun
 // ---------------------------------------------------------------------------------------------
 // history.jsonl
 
-#define GOLDEN_HISTORY(file, what)                                                       \
-  TEST_CASE("history.jsonl: " what, "[tune][history][golden]") {                        \
+#define GOLDEN_HISTORY(file, what)                                                                \
+  TEST_CASE("history.jsonl: " what, "[tune][history][golden]") {                                  \
     const std::string text = test::read_text(test::source_path("tests/tune/data/history/" file)); \
-    const tune::HistoryFile h = tune::parse_history(text, file);                         \
-    check_golden("history", file,                                                        \
-                 common::format(h.diagnostics) + std::to_string(h.entries.size()) + " entries" + \
-                     (h.truncated_tail ? ", a truncated last line\n" : "\n"));           \
+    const tune::HistoryFile h = tune::parse_history(text, file);                                  \
+    check_golden("history", file,                                                                 \
+                 common::format(h.diagnostics) + std::to_string(h.entries.size()) + " entries" +  \
+                     (h.truncated_tail ? ", a truncated last line\n" : "\n"));                    \
   }
 
 GOLDEN_HISTORY("gap.jsonl", "an evaluation out of order")

@@ -49,9 +49,11 @@ Recorded optimise(const std::string& method, std::size_t budget, std::uint64_t s
 }  // namespace
 
 TEST_CASE("every single-objective method improves on the start within the budget", "[tune][optimiser]") {
-  for (const char* method : {"cmaes", "xnes", "pso", "sade", "bobyqa", "nelder-mead", "cmaes+bobyqa", "sade+nelder-mead"}) {
+  for (const char* method :
+       {"cmaes", "xnes", "pso", "sade", "bobyqa", "nelder-mead", "cmaes+bobyqa", "sade+nelder-mead"}) {
     const Recorded r = optimise(method, 400, 1);
-    INFO(method << ": best " << r.best() << " of " << r.values.size() << " evaluations, " << r.run.stop_reason);
+    INFO(method << ": best " << r.best() << " of " << r.values.size() << " evaluations, "
+                << r.run.stop_reason);
     CHECK(r.points.front() == std::vector<double>(6, 0.7));  // the start is evaluation 0
     CHECK(r.values.size() <= 400);
     CHECK(r.run.evaluations == r.values.size());
@@ -104,7 +106,8 @@ TEST_CASE("the hook stops a search (early stopping)", "[tune][optimiser]") {
     return f;
   };
   const OptimiserSettings s = resolve_settings({"cmaes", 1000, 10, 1, 1}, 4);
-  const OptimiserRun run = run_optimiser(s, std::vector<double>(4, 0.5), fitness, [&] { return ++calls < 3; });
+  const OptimiserRun run =
+      run_optimiser(s, std::vector<double>(4, 0.5), fitness, [&] { return ++calls < 3; });
   CHECK(run.stop_reason == "stopped");
   CHECK(evaluations == 30);  // the initial population and two generations
 }

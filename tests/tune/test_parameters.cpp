@@ -37,7 +37,10 @@ std::vector<double> random_unit(std::mt19937_64& random, std::size_t n) {
   // Mostly inside the box, some outside (decode clamps), a few exactly on its faces.
   for (double& x : u) {
     const int kind = std::uniform_int_distribution<int>(0, 9)(random);
-    x = kind == 0 ? -0.5 : kind == 1 ? 1.5 : kind == 2 ? 0.0 : std::uniform_real_distribution<double>(0, 1)(random);
+    x = kind == 0   ? -0.5
+        : kind == 1 ? 1.5
+        : kind == 2 ? 0.0
+                    : std::uniform_real_distribution<double>(0, 1)(random);
   }
   return u;
 }
@@ -46,7 +49,8 @@ std::vector<double> random_unit(std::mt19937_64& random, std::size_t n) {
 // Gaussian means of the paper's navigator.
 std::vector<double> gaussian_means(const fuzzy::EngineModel& m, std::size_t output) {
   std::vector<double> means;
-  for (const fuzzy::Term& t : m.outputs[output].terms) means.push_back(std::get<fuzzy::Gaussian>(t.shape).mean);
+  for (const fuzzy::Term& t : m.outputs[output].terms)
+    means.push_back(std::get<fuzzy::Gaussian>(t.shape).mean);
   return means;
 }
 
@@ -80,8 +84,10 @@ TEST_CASE("default bounds: inside the range, within --bounds of the range width,
       CHECK(p.value <= p.upper);
       if (p.kind == tune::ParameterKind::Location) {
         const bool input = p.site.owner == tune::ParameterSite::Owner::Input;
-        const auto& range = input ? std::pair{paper().inputs[p.site.variable].minimum, paper().inputs[p.site.variable].maximum}
-                                  : std::pair{paper().outputs[p.site.variable].minimum, paper().outputs[p.site.variable].maximum};
+        const auto& range = input ? std::pair{paper().inputs[p.site.variable].minimum,
+                                              paper().inputs[p.site.variable].maximum}
+                                  : std::pair{paper().outputs[p.site.variable].minimum,
+                                              paper().outputs[p.site.variable].maximum};
         CHECK(p.lower >= range.first);
         CHECK(p.upper <= range.second);
         // 1e-12: the bounds are v -+ fraction * width, computed in doubles.
@@ -118,7 +124,8 @@ TEST_CASE("--free and --fix take globs; the default frees every MF parameter, no
   CHECK(weights.free_count() == 13);
 }
 
-TEST_CASE("bad specs: a glob that matches nothing, nothing left to tune, a bad fraction", "[tune][parameters]") {
+TEST_CASE("bad specs: a glob that matches nothing, nothing left to tune, a bad fraction",
+          "[tune][parameters]") {
   try {
     ParameterSpace(paper(), {0.5, {"sped.*"}, {}, false});
     FAIL("no error");
@@ -141,7 +148,8 @@ TEST_CASE("bad specs: a glob that matches nothing, nothing left to tune, a bad f
     CHECK(e.usage);  // the command line's own mistake: exit 2
   }
   CHECK_THROWS_AS(ParameterSpace(paper(), {0.5, {""}, {}, false}), TuneError);
-  CHECK_THROWS_WITH(ParameterSpace(paper(), {0.5, {}, {}, true}), Catch::Contains("--mirror needs a mirror map"));
+  CHECK_THROWS_WITH(ParameterSpace(paper(), {0.5, {}, {}, true}),
+                    Catch::Contains("--mirror needs a mirror map"));
 }
 
 TEST_CASE("decode is the identity on the start, and encode inverts it", "[tune][parameters]") {
@@ -153,7 +161,8 @@ TEST_CASE("decode is the identity on the start, and encode inverts it", "[tune][
   for (std::size_t k = 0; k < unit.size(); ++k) CHECK(unit[k] == Approx(space.start_unit()[k]).margin(1e-12));
 }
 
-TEST_CASE("property: every decoded candidate keeps every constraint and compiles", "[tune][parameters][property]") {
+TEST_CASE("property: every decoded candidate keeps every constraint and compiles",
+          "[tune][parameters][property]") {
   std::mt19937_64 random(20240601);
   std::size_t spaces = 0, candidates = 0;
   // The paper's navigator with every parameter free (weights and heights too), then random rulebases.
@@ -261,7 +270,8 @@ TEST_CASE("mirror ties keep the rulebase symmetric: coverage's symmetry check pa
   CHECK(broken);
 }
 
-TEST_CASE("mirror ties on the paper's navigator: the asymmetric rules 9 and 10 are a warning", "[tune][mirror]") {
+TEST_CASE("mirror ties on the paper's navigator: the asymmetric rules 9 and 10 are a warning",
+          "[tune][mirror]") {
   const fuzzy::EngineModel json = test::load_model("rulebases/rodic_mester.json");
   const ParameterSpace space(json, {0.5, {}, {}, true});
   REQUIRE(space.warnings().size() == 1);
@@ -278,7 +288,8 @@ TEST_CASE("mirror ties on the paper's navigator: the asymmetric rules 9 and 10 a
     CHECK(v[index("course.LEFT.mean")] == -v[index("course.RIGHT.mean")]);
     CHECK(v[index("course.LEFT.standard_deviation")] == v[index("course.RIGHT.standard_deviation")]);
     CHECK(v[index("course.STRAIGHT.mean")] == 0.0);  // its own negative: pinned
-    CHECK(v[index("proximityLft.NEAR.standard_deviation")] == v[index("proximityRgt.NEAR.standard_deviation")]);
+    CHECK(v[index("proximityLft.NEAR.standard_deviation")] ==
+          v[index("proximityRgt.NEAR.standard_deviation")]);
     CHECK(v[index("yawrate.TURNLEFT.mean")] == -v[index("yawrate.TURNRIGHT.mean")]);
   }
   CHECK_FALSE(space.is_free(index("course.STRAIGHT.mean")));

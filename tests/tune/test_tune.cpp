@@ -13,10 +13,10 @@
 
 #include "common.hpp"
 #include "dsl/rulebase.hpp"
-#include "sim/batch.hpp"
+#include "experiment/bench.hpp"
+#include "experiment/runner.hpp"
 #include "sim/suite.hpp"
 #include "tune/tune.hpp"
-#include "vehicle/params_json.hpp"
 
 using namespace fuzzynav;
 namespace fs = std::filesystem;
@@ -36,10 +36,10 @@ double& gaussian(fuzzy::EngineModel& m, std::size_t output, std::size_t term, bo
 // The paper's navigator with speed.HIGH, speed.LOW and yawrate.TURNLEFT moved.
 fuzzy::EngineModel truth() {
   fuzzy::EngineModel m = paper();
-  gaussian(m, 0, 4, true) = 1.42;    // speed.HIGH.mean 1.3
-  gaussian(m, 0, 4, false) = 0.26;   // speed.HIGH.standard_deviation 0.3
-  gaussian(m, 0, 2, true) = 0.36;    // speed.LOW.mean 0.4
-  gaussian(m, 1, 4, true) = 1.2;     // yawrate.TURNLEFT.mean 1.3
+  gaussian(m, 0, 4, true) = 1.42;   // speed.HIGH.mean 1.3
+  gaussian(m, 0, 4, false) = 0.26;  // speed.HIGH.standard_deviation 0.3
+  gaussian(m, 0, 2, true) = 0.36;   // speed.LOW.mean 0.4
+  gaussian(m, 1, 4, true) = 1.2;    // yawrate.TURNLEFT.mean 1.3
   return m;
 }
 
@@ -119,7 +119,8 @@ TEST_CASE("known parameters are recovered from data made by a perturbed rulebase
   CHECK(std::get<fuzzy::Gaussian>(tuned_file.model->outputs[0].terms[4].shape).mean ==
         value_of(*r, space, "speed.HIGH.mean"));
   const std::string text = test::read_text(out / "tuned.fll");
-  CHECK_THAT(text, Catch::StartsWith("# Tuned by fuzzynav tune") && Catch::Contains("# seed 1, method cmaes"));
+  CHECK_THAT(text,
+             Catch::StartsWith("# Tuned by fuzzynav tune") && Catch::Contains("# seed 1, method cmaes"));
   const nlohmann::json j = nlohmann::json::parse(test::read_text(out / "tune.json"));
   CHECK(j["method"] == "cmaes");
   CHECK(j["evaluations"] == r->history.size());
@@ -164,7 +165,8 @@ TEST_CASE("--resume after a kill gives what an uninterrupted run gives", "[tune]
     // A kill after 60 evaluations, in the middle of writing the 61st line (and of a validation line).
     const std::string history = test::read_text(whole / "history.jsonl");
     const std::string validation = test::read_text(whole / "validation.jsonl");
-    std::ofstream(resumed / "history.jsonl", std::ios::binary) << lines(history, 60) << "{\"evaluation\":60,\"inp";
+    std::ofstream(resumed / "history.jsonl", std::ios::binary)
+        << lines(history, 60) << "{\"evaluation\":60,\"inp";
     std::ofstream(resumed / "validation.jsonl", std::ios::binary) << lines(validation, 1) << "{\"eval";
     request.out = resumed;
     request.resume = true;
@@ -207,7 +209,8 @@ TEST_CASE("--resume refuses a history made from other inputs; a new run refuses 
   CHECK_THAT(other.str(), Catch::Contains("was made from other inputs"));
 }
 
-TEST_CASE("two objectives: a Pareto front of mutually non-dominated members, one file each", "[tune][run][pareto]") {
+TEST_CASE("two objectives: a Pareto front of mutually non-dominated members, one file each",
+          "[tune][run][pareto]") {
   const tune::DataSet data = test::make_data(truth(), 400, 10);
   const fs::path out = test::scratch_directory("pareto");
   tune::TuneRequest request = data_request(data, out);
@@ -222,7 +225,8 @@ TEST_CASE("two objectives: a Pareto front of mutually non-dominated members, one
   bool tuned = false;
   for (std::string line; std::getline(in, line);) {
     const nlohmann::json j = nlohmann::json::parse(line);
-    front.push_back({j["objectives"]["rmse.speed"].get<double>(), j["objectives"]["rmse.yawrate"].get<double>()});
+    front.push_back(
+        {j["objectives"]["rmse.speed"].get<double>(), j["objectives"]["rmse.yawrate"].get<double>()});
     CHECK(fs::exists(out / j["rulebase"].get<std::string>()));
     tuned = tuned || j["tuned"].get<bool>();
   }
@@ -241,7 +245,8 @@ TEST_CASE("two objectives: a Pareto front of mutually non-dominated members, one
   }
 }
 
-TEST_CASE("validation: the best candidate by held-out data is kept, and the search stops early", "[tune][run]") {
+TEST_CASE("validation: the best candidate by held-out data is kept, and the search stops early",
+          "[tune][run]") {
   // Training data from a rulebase that differs from the validation one: pushing the training
   // cost down moves away from what the validation data wants.
   const tune::DataSet training = test::make_data(truth(), 400, 11);
@@ -270,32 +275,29 @@ TEST_CASE("validation: the best candidate by held-out data is kept, and the sear
 }
 
 TEST_CASE("suite objective: each candidate is measured as bench measures it", "[tune][run][suite]") {
-  const sim::SuiteLoad load = sim::load_suite(test::source_path("tests/tune/data/tiny_suite.json"));
-  REQUIRE(load.suite);
-  const vehicle::ParamsLoad vehicle = vehicle::load_params_file(load.suite->vehicle);
-  REQUIRE(vehicle.ok());
+  std::ostringstream load_err;
+  const std::unique_ptr<experiment::BenchInputs> inputs =
+      experiment::load_bench_inputs(test::source_path("tests/tune/data/tiny_suite.json"), {}, load_err);
+  REQUIRE(inputs);
+  const std::optional<experiment::BenchPlan> plan =
+      experiment::plan_bench(*inputs, {"kinematic", "dynamic"}, {0.75, 0.45}, 1, 1, 2, load_err);
+  REQUIRE(plan);
   tune::SuiteSetup setup;
-  setup.name = load.suite->name;
-  setup.worlds = sim::expand_suite(*load.suite, sim::footprint_of(*vehicle.params)).worlds;
-  const std::vector<sim::ControllerKind> kinds{sim::ControllerKind::Kinematic, sim::ControllerKind::Dynamic};
-  setup.runs = sim::plan_runs(setup.worlds, kinds, std::vector<double>{0.75, 0.45});
-  setup.context.vehicle = &*vehicle.params;
-  setup.context.binding = *sim::bind_navigator(paper()).binding;
-  setup.context.nominal_speed = load.suite->nominal_speed;
+  setup.name = inputs->suite.name;
+  setup.worlds = plan->worlds;
+  setup.runs = plan->runs;
+  setup.context = inputs->context;
 
-  // What bench records for the start, through the batch runner.
-  const auto navigator = fuzzy::make_evaluator("native", paper());
-  sim::BatchContext context = setup.context;
-  context.navigator = navigator.get();
+  // What bench records for the start, through the experiment runner.
   double score = 0, trip = 0, success = 0;
-  sim::run_batch(setup.worlds, setup.runs, context, 2, [&](std::size_t i, const sim::RunResult& result) {
-    const sim::SuiteWorld& world = setup.worlds[setup.runs[i].world];
-    std::string error;
-    const auto record = sim::parse_run_record(sim::run_record_line(world, setup.runs[i], result.metrics, context), error);
-    score += record->score;
-    success += record->success;
-    trip += record->reached_goal ? *record->trip_time_s : world.scenario.timing.time_limit;
-  });
+  for (const experiment::RunRecord& record :
+       experiment::run_records(setup.worlds, setup.runs, inputs->context, 2)) {
+    score += record.score;
+    success += record.success;
+    const sim::SuiteWorld& world = setup.worlds[record.world_index];
+    REQUIRE(world.id == record.world);
+    trip += record.reached_goal ? *record.trip_time_s : world.scenario.timing.time_limit;
+  }
   const double runs = static_cast<double>(setup.runs.size());
 
   const fs::path out = test::scratch_directory("suite");
@@ -341,8 +343,10 @@ TEST_CASE("coverage of the result: a gap the tuning opens is flagged", "[tune][r
     const dsl::LoadResult loaded = dsl::parse_rulebase(
         "Engine: g\nInputVariable: x\n  range: 0 1\n  term: LOW Gaussian 0 " + std::to_string(sd) +
             "\n  term: HIGH Gaussian 1 " + std::to_string(sd) +
-            "\nOutputVariable: y\n  range: 0 1\n  default: 0.5\n  aggregation: Maximum\n  defuzzifier: Centroid 100\n"
-            "  term: A Triangle 0 0.25 0.5\n  term: B Triangle 0.5 0.75 1\nRuleBlock: b\n  implication: Minimum\n"
+            "\nOutputVariable: y\n  range: 0 1\n  default: 0.5\n  aggregation: Maximum\n  defuzzifier: "
+            "Centroid 100\n"
+            "  term: A Triangle 0 0.25 0.5\n  term: B Triangle 0.5 0.75 1\nRuleBlock: b\n  implication: "
+            "Minimum\n"
             "  activation: General\n  rule: if x is LOW then y is A\n  rule: if x is HIGH then y is B\n",
         dsl::Format::Fll, "g.fll");
     REQUIRE(loaded.model);
