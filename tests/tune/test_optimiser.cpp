@@ -69,7 +69,7 @@ TEST_CASE("every single-objective method improves on the start within the budget
   CHECK(optimise("cmaes", 1500, 1).best() < 1e-4);
 }
 
-TEST_CASE("the same seed gives the same evaluations; another seed, others", "[tune][optimiser]") {
+TEST_CASE("the same seed gives the same evaluations, another seed others", "[tune][optimiser]") {
   for (const char* method : {"cmaes", "pso", "sade", "xnes"}) {
     const Recorded a = optimise(method, 120, 7), b = optimise(method, 120, 7), c = optimise(method, 120, 8);
     INFO(method);

@@ -102,7 +102,7 @@ TEST_CASE("default bounds: inside the range, within --bounds of the range width,
   }
 }
 
-TEST_CASE("--free and --fix take globs; the default frees every MF parameter, not heights or weights",
+TEST_CASE("free and fix globs (--free, --fix): the default frees every MF parameter, not heights or weights",
           "[tune][parameters]") {
   const ParameterSpace all(paper(), {});
   for (const std::string& name : free_names(all)) {

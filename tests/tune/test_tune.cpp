@@ -150,7 +150,7 @@ TEST_CASE("the same seed and inputs give the same result at any --jobs", "[tune]
   CHECK(std::count(first.begin(), first.end(), '\n') == 120);
 }
 
-TEST_CASE("--resume after a kill gives what an uninterrupted run gives", "[tune][run][resume]") {
+TEST_CASE("resume (--resume) after a kill gives what an uninterrupted run gives", "[tune][run][resume]") {
   const tune::DataSet data = test::make_data(truth(), 500, 7);
   const tune::DataSet held_out = test::make_data(truth(), 300, 8);
   for (const char* method : {"cmaes", "cmaes+bobyqa"}) {
@@ -191,7 +191,7 @@ TEST_CASE("--resume after a kill gives what an uninterrupted run gives", "[tune]
   }
 }
 
-TEST_CASE("--resume refuses a history made from other inputs; a new run refuses an old directory",
+TEST_CASE("resume (--resume) refuses a history made from other inputs, a new run refuses an old directory",
           "[tune][run][resume]") {
   const tune::DataSet data = test::make_data(truth(), 300, 9);
   const fs::path out = test::scratch_directory("refuse");
