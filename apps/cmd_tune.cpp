@@ -314,7 +314,8 @@ const CommandRegistration registration{Command{
           CLI::MultiOptionPolicy::TakeAll);
       sub.add_option(
           "--keep", o->keep,
-          "Suite metric no candidate may do worse on than the start (repeatable; default: success; "
+          "Suite metric no candidate may do worse on than the start (repeatable; default: success and "
+          "collisions; "
           "none: no such constraint)");
       sub.add_option(
           "--navigator", o->navigator,

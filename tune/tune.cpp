@@ -444,13 +444,16 @@ std::optional<TuneResult> run_tune(const TuneRequest& request, std::ostream& err
         throw TuneError(true, "--maximize " + o.metric + ": an error is minimised (--minimize)");
   }
 
-  // --keep: by default a suite tuning keeps the start's success rate.
+  // --keep: by default a suite tuning keeps the start's success rate and does not collide more
+  // often (a faster rulebase that ends its failed runs in a wall instead of stuck is no better).
   std::vector<std::string> keep_names;
   if (request.keep)
     keep_names = *request.keep;
-  else if (request.suite && std::none_of(result.objectives.begin(), result.objectives.end(),
-                                         [](const ObjectiveSpec& o) { return o.metric == "success"; }))
-    keep_names = {"success"};
+  else if (request.suite)
+    for (const char* name : kDefaultKeep)
+      if (std::none_of(result.objectives.begin(), result.objectives.end(),
+                       [&](const ObjectiveSpec& o) { return o.metric == name; }))
+        keep_names.emplace_back(name);
   if (request.data && !keep_names.empty())
     throw TuneError(true, "--keep is for suite metrics; it needs --suite");
   for (const std::string& name : keep_names) {

@@ -26,6 +26,8 @@ namespace fuzzynav::tune {
 
 inline constexpr std::size_t kDefaultDataBudget = 2000;
 inline constexpr std::size_t kDefaultSuiteBudget = 300;
+// --keep's default with --suite (each one that is not an objective).
+inline constexpr const char* kDefaultKeep[] = {"success", "collisions"};
 
 struct ObjectiveSpec {
   std::string metric;  // data: "rmse" or "rmse.<output>"; suite: a runs.jsonl metric
@@ -45,7 +47,7 @@ struct TuneRequest {
   std::string data_file, suite_file, validation_file;  // as given (recorded)
   std::vector<ObjectiveSpec> objectives;               // empty: minimize rmse (data) / maximize score (suite)
   // --keep: metrics no candidate may do worse on than the start (suite only); nullopt: the
-  // default, {"success"} (unless success is an objective); empty: none.
+  // default, kDefaultKeep (those that are not objectives); empty: none.
   std::optional<std::vector<std::string>> keep;
   OptimiserSettings optimiser;  // budget 0: kDefaultDataBudget / kDefaultSuiteBudget
   unsigned jobs = 1;

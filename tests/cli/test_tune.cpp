@@ -84,6 +84,7 @@ TEST_CASE("tune --suite: the tuned rulebase measures under bench as tune measure
   const nlohmann::json tune = nlohmann::json::parse(slurp(out / "tune.json"));
   CHECK(tune["evaluations"].get<int>() <= 20);
   CHECK(tune["keep"][0]["metric"] == "success");
+  CHECK(tune["keep"][1]["metric"] == "collisions");
 
   const auto bench = run_fuzzynav({"bench", kSuite, "--rulebase", (out / "tuned.fll").string(), "--quiet",
                                    "-o", (out / "bench").string()});

@@ -328,10 +328,13 @@ TEST_CASE("suite objective: each candidate is measured as bench measures it", "[
   };
   CHECK(metric(start, "score") == Approx(score / runs).epsilon(1e-12));
   CHECK(metric(start, "success") == Approx(success / runs).epsilon(1e-12));
-  // --keep success (the default): the tuned candidate succeeds at least as often as the start.
-  REQUIRE(r->keep.size() == 1);
+  // --keep success, collisions (the default): the tuned candidate succeeds at least as often as
+  // the start and collides no more often.
+  REQUIRE(r->keep.size() == 2);
   CHECK(r->keep[0].metric == "success");
+  CHECK(r->keep[1].metric == "collisions");
   CHECK(metric(r->history[r->tuned], "success") >= metric(start, "success"));
+  CHECK(metric(r->history[r->tuned], "collisions") <= metric(start, "collisions"));
   CHECK(r->history[r->tuned].objectives[0] <= start.objectives[0]);
   CHECK(r->runs_per_second > 0);
 }
