@@ -1,36 +1,34 @@
 // fuzzynav bench-engine: the native engine against fuzzylite 6 on the same random inputs.
 //
-//   fuzzynav bench-engine RULEBASE [--json] [--n N] [--seed S]
+//   fuzzynav bench-engine FILE|DIR... [--json] [--n N] [--seed S]
 //
-// N random input vectors (uniform over each input's range) are evaluated by both engines in
-// the same run, interleaved batch by batch (a batch with the native engine, the same batch
-// with fuzzylite, the next batch ...), so that both see the same machine load. Reported:
-// the median over batches of the time per evaluation of each engine, their ratio, and the
-// largest absolute difference between their outputs. fuzzylite reads the rulebase through its
-// own FllImporter when the file is FLL.
+// For each rulebase (a directory stands for every .fll, .fcl and .fis file under it, searched
+// recursively), N random input vectors (uniform over each input's range) are evaluated by both
+// engines, interleaved batch by batch (fuzzy_engine/benchmark.hpp). Reported per file: the
+// medians over batches of the thread CPU time per evaluation, their ratio, the largest absolute
+// difference between the outputs; over several files also the median and minimum speed-up (and
+// the minimum per kind of inference). fuzzylite reads an FLL file through its own FllImporter.
 //
-// Times are the thread's CPU time (CLOCK_THREAD_CPUTIME_ID), so that other processes on a
-// shared machine do not count; the wall-clock medians are reported as well
-// (native_wall_ns_per_eval, fuzzylite_wall_ns_per_eval).
+// One file: --json prints one object (rulebase, evaluations, native_ns_per_eval,
+// fuzzylite_ns_per_eval, speedup, max_abs_diff, ...). Several: {"records": [one such object
+// per file], "median_speedup", "min_speedup", "min_speedup_by_kind", "max_abs_diff", ...}.
 #include <CLI/CLI.hpp>
-#include <fl/Headers.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
-
-#include <time.h>
 
 #include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "apps/rulebase_loader.hpp"
+#include "fuzzy_engine/benchmark.hpp"
 #include "fuzzy_engine/engine.hpp"
 #include "fuzzy_engine/fuzzylite_bridge.hpp"
 
@@ -38,151 +36,189 @@ namespace fuzzynav::app {
 namespace {
 
 struct BenchOptions {
-  std::string rulebase;
+  std::vector<std::string> rulebases;
   bool json = false;
   long n = 20000;
   std::uint64_t seed = 1;
 };
 
-constexpr long kBatch = 200;  // evaluations per timed batch (one engine)
 // --n: the input vectors are held in memory (8 bytes per input each) and both engines evaluate
 // all of them; a million takes seconds and is far more than the timing needs.
 constexpr long kMaxN = 1'000'000;
 
-double thread_cpu_ns() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) * 1e9 + static_cast<double>(t.tv_nsec);
+struct FileRecord {
+  std::string path;
+  fuzzy::BenchmarkRecord record;
+};
+
+// Files first as given; a directory's rulebases sorted by path.
+std::vector<std::string> expand(const std::vector<std::string>& arguments) {
+  std::vector<std::string> files;
+  for (const std::string& argument : arguments) {
+    std::error_code error;
+    if (!std::filesystem::is_directory(argument, error)) {
+      files.push_back(argument);
+      continue;
+    }
+    std::vector<std::string> found;
+    for (auto it = std::filesystem::recursive_directory_iterator(argument, error);
+         !error && it != std::filesystem::recursive_directory_iterator(); it.increment(error)) {
+      const std::string extension = it->path().extension().string();
+      if (it->is_regular_file(error) && (extension == ".fll" || extension == ".fcl" || extension == ".fis"))
+        found.push_back(it->path().string());
+    }
+    std::sort(found.begin(), found.end());
+    files.insert(files.end(), found.begin(), found.end());
+  }
+  return files;
 }
 
 double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
   std::sort(values.begin(), values.end());
   const std::size_t n = values.size();
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
+nlohmann::ordered_json to_json(const FileRecord& f, long batch, std::uint64_t seed) {
+  const fuzzy::BenchmarkRecord& r = f.record;
+  nlohmann::ordered_json doc = {{"rulebase", f.path},
+                                {"kind", r.kind},
+                                {"inputs", r.inputs},
+                                {"outputs", r.outputs},
+                                {"terms", r.terms},
+                                {"rules", r.rules},
+                                {"evaluations", r.evaluations},
+                                {"batch", batch},
+                                {"seed", seed},
+                                {"native_ns_per_eval", r.native_ns},
+                                {"fuzzylite_ns_per_eval", r.fuzzylite_ns},
+                                {"speedup", r.speedup}};
+  doc["max_abs_diff"] = r.max_abs_diff ? nlohmann::ordered_json(*r.max_abs_diff) : nlohmann::ordered_json(nullptr);
+  doc["nan_mismatches"] = r.nan_mismatches;
+  if (!r.max_abs_diff) doc["compared"] = "no: MATLAB/Octave semantics (fuzzylite evaluates its own)";
+  doc["clock"] = "thread CPU time";
+  doc["native_wall_ns_per_eval"] = r.native_wall_ns;
+  doc["fuzzylite_wall_ns_per_eval"] = r.fuzzylite_wall_ns;
+  return doc;
+}
+
 int run_bench(const BenchOptions& options) {
   if (options.n < 1 || options.n > kMaxN)
     throw UsageError{"--n must be from 1 to " + std::to_string(kMaxN) + ", got " + std::to_string(options.n)};
-  const auto rulebase = load_rulebase_or_report(options.rulebase, std::cerr);
-  if (!rulebase) return kFailure;
-  const fuzzy::EngineModel& model = *rulebase->model;
-
-  const fuzzy::Engine engine = fuzzy::compile(model);
-  fuzzy::Workspace workspace(engine);
-  const fuzzy::FuzzyliteEngine reference = rulebase->format == "fll"
-                                               ? fuzzy::fuzzylite_from_fll(rulebase->text, rulebase->path)
-                                               : fuzzy::fuzzylite_from_model(model);
-  const std::size_t inputs = engine.input_count(), outputs = engine.output_count();
-
-  // All inputs up front, so that the timed loops do nothing else.
-  std::mt19937_64 rng(options.seed);
-  const auto n = static_cast<std::size_t>(options.n);
-  std::vector<double> x(n * inputs);
-  for (std::size_t k = 0; k < n; ++k)
-    for (std::size_t i = 0; i < inputs; ++i) {
-      double lo = model.inputs[i].minimum, hi = model.inputs[i].maximum;
-      if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi)) lo = -1.0, hi = 1.0;
-      x[k * inputs + i] = std::uniform_real_distribution<double>(lo, hi)(rng);
-    }
-  std::vector<double> native_out(n * outputs), reference_out(n * outputs);
-  std::vector<fl::InputVariable*> fl_inputs(reference->inputVariables().begin(),
-                                            reference->inputVariables().end());
-  std::vector<fl::OutputVariable*> fl_outputs(reference->outputVariables().begin(),
-                                              reference->outputVariables().end());
-
-  using Clock = std::chrono::steady_clock;
-  std::vector<double> native_ns, reference_ns, native_wall_ns, reference_wall_ns;
-  bool reference_failed = false;
-  for (std::size_t begin = 0; begin < n; begin += kBatch) {
-    const std::size_t end = std::min(n, begin + static_cast<std::size_t>(kBatch));
-    const double c0 = thread_cpu_ns();
-    const auto t0 = Clock::now();
-    for (std::size_t k = begin; k < end; ++k)
-      fuzzy::evaluate(engine, std::span<const double>(x.data() + k * inputs, inputs), workspace,
-                      std::span<double>(native_out.data() + k * outputs, outputs));
-    const auto t1 = Clock::now();
-    const double c1 = thread_cpu_ns();
-    for (std::size_t k = begin; k < end; ++k) {
-      for (std::size_t i = 0; i < inputs; ++i) fl_inputs[i]->setValue(x[k * inputs + i]);
-      try {
-        reference->process();
-      } catch (const std::exception&) {
-        reference_failed = true;
-      }
-      for (std::size_t o = 0; o < outputs; ++o) reference_out[k * outputs + o] = fl_outputs[o]->getValue();
-    }
-    const auto t2 = Clock::now();
-    const double c2 = thread_cpu_ns();
-    const double count = static_cast<double>(end - begin);
-    native_ns.push_back((c1 - c0) / count);
-    reference_ns.push_back((c2 - c1) / count);
-    native_wall_ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / count);
-    reference_wall_ns.push_back(std::chrono::duration<double, std::nano>(t2 - t1).count() / count);
-  }
-  if (reference_failed) {
-    std::cerr << "fuzzynav bench-engine: error: fuzzylite threw while evaluating " << options.rulebase
-              << "\n";
+  const std::vector<std::string> files = expand(options.rulebases);
+  if (files.empty()) {
+    std::cerr << "fuzzynav bench-engine: error: no rulebase (.fll, .fcl, .fis) in "
+              << options.rulebases.front() << "\n";
     return kFailure;
   }
-
-  double max_abs_diff = 0.0;
-  long nan_mismatches = 0;
-  for (std::size_t k = 0; k < n * outputs; ++k) {
-    const double a = native_out[k], b = reference_out[k];
-    if (std::isnan(a) || std::isnan(b)) {
-      nan_mismatches += std::isnan(a) != std::isnan(b);
+  fuzzy::BenchmarkOptions bench;
+  bench.evaluations = options.n;
+  bench.seed = options.seed;
+  std::vector<FileRecord> records;
+  bool failed = false;
+  const bool several = files.size() > 1;
+  if (several && !options.json)
+    std::printf("%-60s %-12s %5s %5s %10s %12s %8s %10s\n", "rulebase", "kind", "terms", "rules", "native ns",
+                "fuzzylite ns", "speedup", "max diff");
+  for (const std::string& file : files) {
+    const auto rulebase = load_rulebase_or_report(file, std::cerr);
+    if (!rulebase) {
+      failed = true;
       continue;
     }
-    max_abs_diff = std::max(max_abs_diff, a == b ? 0.0 : std::fabs(a - b));
+    FileRecord f{file, {}};
+    try {
+      f.record = fuzzy::benchmark_against_fuzzylite(*rulebase->model, rulebase->format == "fll" ? rulebase->text : "",
+                                                    bench);
+    } catch (const std::exception& e) {
+      std::cerr << "fuzzynav bench-engine: error: " << file << ": " << e.what() << "\n";
+      failed = true;
+      continue;
+    }
+    if (f.record.fuzzylite_threw) {
+      std::cerr << "fuzzynav bench-engine: error: fuzzylite threw while evaluating " << file << "\n";
+      failed = true;
+      continue;
+    }
+    if (several && !options.json) {
+      char diff[32];
+      if (f.record.max_abs_diff)
+        std::snprintf(diff, sizeof diff, "%.3g", *f.record.max_abs_diff);
+      else
+        std::snprintf(diff, sizeof diff, "-");
+      std::printf("%-60s %-12s %5zu %5zu %10.1f %12.1f %8.1f %10s\n", file.c_str(), f.record.kind.c_str(),
+                  f.record.terms, f.record.rules, f.record.native_ns, f.record.fuzzylite_ns, f.record.speedup, diff);
+      std::fflush(stdout);
+    }
+    records.push_back(std::move(f));
   }
-  const double native = median(native_ns), fuzzylite = median(reference_ns);
-  const double speedup = fuzzylite / native;
+  if (records.empty()) return kFailure;
 
+  if (!several) {
+    const FileRecord& f = records.front();
+    if (options.json) {
+      std::cout << to_json(f, bench.batch, options.seed).dump(2) << "\n";
+    } else {
+      const fuzzy::BenchmarkRecord& r = f.record;
+      std::printf("rulebase: %s (%zu inputs, %zu outputs, %zu rules, %s)\n", f.path.c_str(), r.inputs, r.outputs,
+                  r.rules, r.kind.c_str());
+      std::printf("evaluations: %ld, interleaved in batches of %ld\n", r.evaluations, bench.batch);
+      std::printf("native:       %10.1f ns/eval (thread CPU time, median over batches)\n", r.native_ns);
+      std::printf("fuzzylite:    %10.1f ns/eval\n", r.fuzzylite_ns);
+      std::printf("speedup:      %10.1f\n", r.speedup);
+      if (r.max_abs_diff)
+        std::printf("max_abs_diff: %10.3g (NaN mismatches: %ld)\n", *r.max_abs_diff, r.nan_mismatches);
+      else
+        std::printf("max_abs_diff:          - (MATLAB/Octave semantics: fuzzylite evaluates its own)\n");
+      std::printf("wall clock:   %10.1f / %.1f ns/eval (native / fuzzylite)\n", r.native_wall_ns, r.fuzzylite_wall_ns);
+    }
+    return failed ? kFailure : kSuccess;
+  }
+
+  std::vector<double> speedups;
+  std::map<std::string, double> min_by_kind;
+  double max_abs_diff = 0.0;
+  long nan_mismatches = 0;
+  for (const FileRecord& f : records) {
+    speedups.push_back(f.record.speedup);
+    auto [it, fresh] = min_by_kind.emplace(f.record.kind, f.record.speedup);
+    if (!fresh) it->second = std::min(it->second, f.record.speedup);
+    if (f.record.max_abs_diff) max_abs_diff = std::max(max_abs_diff, *f.record.max_abs_diff);
+    nan_mismatches += f.record.nan_mismatches;
+  }
+  const double median_speedup = median(speedups);
+  const double min_speedup = *std::min_element(speedups.begin(), speedups.end());
   if (options.json) {
-    nlohmann::ordered_json doc = {{"rulebase", options.rulebase},
-                                  {"evaluations", n},
-                                  {"batch", kBatch},
-                                  {"seed", options.seed},
-                                  {"native_ns_per_eval", native},
-                                  {"fuzzylite_ns_per_eval", fuzzylite},
-                                  {"speedup", speedup},
-                                  {"max_abs_diff", max_abs_diff},
-                                  {"nan_mismatches", nan_mismatches},
-                                  {"clock", "thread CPU time"},
-                                  {"native_wall_ns_per_eval", median(native_wall_ns)},
-                                  {"fuzzylite_wall_ns_per_eval", median(reference_wall_ns)}};
+    nlohmann::ordered_json doc;
+    doc["records"] = nlohmann::ordered_json::array();
+    for (const FileRecord& f : records) doc["records"].push_back(to_json(f, bench.batch, options.seed));
+    doc["files"] = records.size();
+    doc["median_speedup"] = median_speedup;
+    doc["min_speedup"] = min_speedup;
+    doc["min_speedup_by_kind"] = min_by_kind;
+    doc["max_abs_diff"] = max_abs_diff;
+    doc["nan_mismatches"] = nan_mismatches;
     std::cout << doc.dump(2) << "\n";
   } else {
-    char line[256];
-    std::printf("rulebase: %s (%zu inputs, %zu outputs, %zu rules)\n", options.rulebase.c_str(), inputs,
-                outputs, engine.rule_count());
-    std::printf("evaluations: %zu, interleaved in batches of %ld\n", n, kBatch);
-    std::snprintf(line, sizeof line, "native:       %10.1f ns/eval (thread CPU time, median over batches)\n",
-                  native);
-    std::cout << line;
-    std::snprintf(line, sizeof line, "fuzzylite:    %10.1f ns/eval\n", fuzzylite);
-    std::cout << line;
-    std::snprintf(line, sizeof line, "speedup:      %10.1f\n", speedup);
-    std::cout << line;
-    std::snprintf(line, sizeof line, "max_abs_diff: %10.3g (NaN mismatches: %ld)\n", max_abs_diff,
-                  nan_mismatches);
-    std::cout << line;
-    std::snprintf(line, sizeof line, "wall clock:   %10.1f / %.1f ns/eval (native / fuzzylite)\n",
-                  median(native_wall_ns), median(reference_wall_ns));
-    std::cout << line;
+    std::printf("%zu rulebases: median speedup %.1f, minimum %.1f", records.size(), median_speedup, min_speedup);
+    for (const auto& [kind, value] : min_by_kind) std::printf("; %s minimum %.1f", kind.c_str(), value);
+    std::printf("\nmax_abs_diff over the compared files: %.3g (NaN mismatches: %ld)\n", max_abs_diff, nan_mismatches);
   }
-  return kSuccess;
+  return failed ? kFailure : kSuccess;
 }
 
 const CommandRegistration registration{Command{
     "bench-engine", "Time the native engine against fuzzylite on the same random inputs (speedup, max diff)",
     80, [](CLI::App& sub) -> Runner {
       auto options = std::make_shared<BenchOptions>();
-      sub.add_option("rulebase", options->rulebase, "Rulebase file (.fll, .json, .fis, .fcl)")->required();
+      sub.add_option("rulebase", options->rulebases,
+                     "Rulebase files (.fll, .json, .fis, .fcl), or directories (every .fll, .fcl, .fis in them)")
+          ->required();
       sub.add_flag("--json", options->json,
-                   "Print JSON: native_ns_per_eval, fuzzylite_ns_per_eval, speedup, max_abs_diff, ...");
-      sub.add_option("--n", options->n, "Number of random input vectors, 1 to 1000000 (default 20000)")
+                   "Print JSON: native_ns_per_eval, fuzzylite_ns_per_eval, speedup, max_abs_diff, ... (several "
+                   "files: a list of records with the median and minimum speedup)");
+      sub.add_option("--n", options->n, "Number of random input vectors per file, 1 to 1000000 (default 20000)")
           ->check(whole_number(1, kMaxN));
       sub.add_option("--seed", options->seed, "Seed of the random inputs, a whole number >= 0 (default 1)")
           ->check(whole_number());

@@ -3,7 +3,7 @@
 # forward-declares fl::Engine).
 fuzzynav_add_module(fuzzy_engine
   SOURCES names.cpp function.cpp membership.cpp engine.cpp evaluate.cpp matlab.cpp evaluator.cpp fuzzylite_bridge.cpp
-          interval.cpp coverage.cpp
+          interval.cpp coverage.cpp benchmark.cpp
   PRIVATE_DEPS PkgConfig::FUZZYLITE)
 # The hot loop calls std::exp for every Gaussian term: call it through the GOT, not the PLT.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -99,9 +99,64 @@ class Compiler {
       e_->gaussian_slots.push_back(
           {input, slot, g->mean, 2.0 * g->standard_deviation * g->standard_deviation, g->height});
     } else {
-      e_->shape_slots.push_back({input, slot, shape});
+      e_->shape_slots.push_back(shape_slot(input, slot, shape));
     }
     return slot;
+  }
+
+  static detail::ShapeSlot shape_slot(std::int32_t input, std::int32_t slot, const TermShape& shape) {
+    using K = detail::SlotKind;
+    detail::ShapeSlot s;
+    s.input = input;
+    s.slot = slot;
+    s.shape = shape;
+    const auto set = [&s](K kind, std::initializer_list<double> p) {
+      s.kind = kind;
+      std::size_t i = 0;
+      for (double v : p) s.p[i++] = v;
+    };
+    std::visit(
+        [&](const auto& t) {
+          using T = std::decay_t<decltype(t)>;
+          if constexpr (std::is_same_v<T, Bell>)
+            set(K::Bell, {t.center, t.width, t.slope, t.height});
+          else if constexpr (std::is_same_v<T, Binary>)
+            set(K::Binary, {t.start, t.direction, t.height});
+          else if constexpr (std::is_same_v<T, Concave>)
+            set(K::Concave, {t.inflection, t.end, t.height});
+          else if constexpr (std::is_same_v<T, Constant>)
+            set(K::Constant, {t.value});
+          else if constexpr (std::is_same_v<T, Cosine>)
+            set(K::Cosine, {t.center, t.width, t.height});
+          else if constexpr (std::is_same_v<T, GaussianProduct>)
+            set(K::GaussianProduct, {t.mean_a, t.standard_deviation_a, t.mean_b, t.standard_deviation_b, t.height});
+          else if constexpr (std::is_same_v<T, PiShape>)
+            set(K::PiShape, {t.bottom_left, t.top_left, t.top_right, t.bottom_right, t.height});
+          else if constexpr (std::is_same_v<T, Ramp>)
+            set(K::Ramp, {t.start, t.end, t.height});
+          else if constexpr (std::is_same_v<T, Rectangle>)
+            set(K::Rectangle, {t.start, t.end, t.height});
+          else if constexpr (std::is_same_v<T, Sigmoid>)
+            set(K::Sigmoid, {t.inflection, t.slope, t.height});
+          else if constexpr (std::is_same_v<T, SigmoidDifference>)
+            set(K::SigmoidDifference, {t.left, t.rising, t.falling, t.right, t.height});
+          else if constexpr (std::is_same_v<T, SigmoidProduct>)
+            set(K::SigmoidProduct, {t.left, t.rising, t.falling, t.right, t.height});
+          else if constexpr (std::is_same_v<T, Spike>)
+            set(K::Spike, {t.center, t.width, t.height});
+          else if constexpr (std::is_same_v<T, SShape>)
+            set(K::SShape, {t.start, t.end, t.height});
+          else if constexpr (std::is_same_v<T, Trapezoid>)
+            set(K::Trapezoid, {t.vertex_a, t.vertex_b, t.vertex_c, t.vertex_d, t.height});
+          else if constexpr (std::is_same_v<T, Triangle>)
+            set(K::Triangle, {t.vertex_a, t.vertex_b, t.vertex_c, t.height});
+          else if constexpr (std::is_same_v<T, ZShape>)
+            set(K::ZShape, {t.start, t.end, t.height});
+          else
+            s.kind = K::Generic;  // Discrete, Linear, Function (and Gaussian, which has its own loop)
+        },
+        shape);
+    return s;
   }
 
   std::uint32_t add_hedges(const std::vector<Hedge>& hedges) {

@@ -82,6 +82,15 @@ class Workspace {
 void evaluate(const Engine& engine, std::span<const double> inputs, Workspace& workspace,
               std::span<double> outputs) noexcept;
 
+// Evaluates input rows one after the other, as that many evaluate() calls would (lock-previous
+// state carries from row to row), with the per-call work done once: `inputs` holds the rows one
+// after the other (rows x input_count() values), `outputs` receives rows x output_count()
+// values. rows = inputs.size() / input_count() (for an engine without inputs, outputs.size() /
+// output_count()); rows beyond what `outputs` holds are not evaluated. Returns the number of
+// rows evaluated. Allocates nothing, throws nothing.
+std::size_t evaluate_batch(const Engine& engine, std::span<const double> inputs, Workspace& workspace,
+                           std::span<double> outputs) noexcept;
+
 // ---------------------------------------------------------------------------------------------
 // Trace mode (not on the hot path: it allocates): everything an evaluation computed.
 

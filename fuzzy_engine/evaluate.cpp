@@ -196,10 +196,8 @@ class Evaluation {
     set_inputs(inputs);
     fuzzify();
     for (const OutputSpec& out : e_.outputs) ints_[out.ints_activation_count] = 0;
-    double* degree = reals_ + e_.reals_rule_degree;
-    std::int32_t* fired = ints_ + e_.ints_rule_fired;
-    std::fill(degree, degree + e_.rules.size(), 0.0);
-    std::fill(fired, fired + e_.rules.size(), 0);
+    // (The rules' degrees and fired flags are not cleared: every enabled block writes its
+    // rules' degrees before reading them, and only a trace reads the flags; it clears them.)
     for (const detail::BlockSpec& block : e_.blocks)
       if (block.enabled) activate(block);
     for (std::size_t o = 0; o < e_.outputs.size(); ++o) {
@@ -227,8 +225,7 @@ class Evaluation {
     }
     const std::span<const double> inputs(in, e_.inputs.size());
     const std::span<const double> outputs = output_values();  // a Function term may read them
-    for (const detail::ShapeSlot& s : e_.shape_slots)
-      value[s.slot] = membership(s.shape, in[s.input], inputs, outputs);
+    for (const detail::ShapeSlot& s : e_.shape_slots) value[s.slot] = kernel(s, in[s.input], inputs, outputs);
     double* hedged = value + e_.slot_count;
     for (std::size_t h = 0; h < e_.hedged_values.size(); ++h) {
       const detail::HedgedValue& v = e_.hedged_values[h];
@@ -238,6 +235,69 @@ class Evaluation {
     bool nan = false;
     for (std::size_t v = 0; v < e_.static_value_count; ++v) nan |= value[v] != value[v];
     values_have_nan_ = nan;
+  }
+
+  // A slot's membership: a switch over the kinds with each formula inline (term_membership.hpp;
+  // bit-identical to fuzzylite's), the rest through the variant.
+  __attribute__((always_inline)) static double kernel(const detail::ShapeSlot& s, double x, std::span<const double> inputs,
+                       std::span<const double> outputs) noexcept {
+    using K = detail::SlotKind;
+    const double* p = s.p;
+    switch (s.kind) {
+      case K::Bell:
+        return detail::membership_of(Bell{p[0], p[1], p[2], p[3]}, x);
+      case K::Binary:
+        return detail::membership_of(Binary{p[0], p[1], p[2]}, x);
+      case K::Concave:
+        return detail::membership_of(Concave{p[0], p[1], p[2]}, x);
+      case K::Constant:
+        return p[0];
+      case K::Cosine:
+        return detail::membership_of(Cosine{p[0], p[1], p[2]}, x);
+      case K::GaussianProduct:
+        return detail::membership_of(GaussianProduct{p[0], p[1], p[2], p[3], p[4]}, x);
+      case K::PiShape:
+        return detail::membership_of(PiShape{p[0], p[1], p[2], p[3], p[4]}, x);
+      case K::Ramp:
+        return detail::membership_of(Ramp{p[0], p[1], p[2]}, x);
+      case K::Rectangle:
+        return detail::membership_of(Rectangle{p[0], p[1], p[2]}, x);
+      case K::Sigmoid:
+        return detail::membership_of(Sigmoid{p[0], p[1], p[2]}, x);
+      case K::SigmoidDifference:
+        return detail::membership_of(SigmoidDifference{p[0], p[1], p[2], p[3], p[4]}, x);
+      case K::SigmoidProduct:
+        return detail::membership_of(SigmoidProduct{p[0], p[1], p[2], p[3], p[4]}, x);
+      case K::Spike:
+        return detail::membership_of(Spike{p[0], p[1], p[2]}, x);
+      case K::SShape:
+        return detail::membership_of(SShape{p[0], p[1], p[2]}, x);
+      case K::Trapezoid:
+        return detail::membership_of(Trapezoid{p[0], p[1], p[2], p[3], p[4]}, x);
+      case K::Triangle:
+        return detail::membership_of(Triangle{p[0], p[1], p[2], p[3]}, x);
+      case K::ZShape:
+        return detail::membership_of(ZShape{p[0], p[1], p[2]}, x);
+      case K::Generic:
+        break;
+    }
+    return slot_membership(s.shape, x, inputs, outputs);
+  }
+
+  // The membership functions inline (term_membership.hpp), dispatched on the term's type.
+  static double slot_membership(const TermShape& shape, double x, std::span<const double> inputs,
+                                std::span<const double> outputs) noexcept {
+    return std::visit(
+        [&](const auto& term) -> double {
+          using T = std::decay_t<decltype(term)>;
+          if constexpr (std::is_same_v<T, Linear>)
+            return detail::membership_of(term, inputs);
+          else if constexpr (std::is_same_v<T, Function>)
+            return evaluate_function(term.program, x, inputs, outputs);
+          else
+            return detail::membership_of(term, x);
+        },
+        shape);
   }
 
   // The output variables' values as fuzzylite's OutputVariable::getValue() returns them now:
@@ -671,9 +731,15 @@ class Evaluation {
     for (std::size_t k = 0; k < count; ++k) {
       const double w = degree[k];
       const TermShape& shape = out.terms[static_cast<std::size_t>(term[k])];
-      const double z = type == WeightedType::TakagiSugeno
-                           ? membership(shape, w, inputs, outputs)
-                           : tsukamoto(shape, w, out.minimum, out.maximum, inputs, outputs);
+      double z;
+      // Constant and Linear terms (the common Takagi-Sugeno case) are their value either way.
+      if (const auto* constant = std::get_if<Constant>(&shape))
+        z = constant->value;
+      else if (const auto* linear = std::get_if<Linear>(&shape))
+        z = detail::membership_of(*linear, inputs);
+      else
+        z = type == WeightedType::TakagiSugeno ? slot_membership(shape, w, inputs, outputs)
+                                               : tsukamoto(shape, w, out.minimum, out.maximum, inputs, outputs);
       sum += w * z;
       weights += w;
     }
@@ -723,13 +789,40 @@ void evaluate(const Engine& engine, std::span<const double> inputs, Workspace& w
   Evaluation(e, reals, ints).run(inputs, outputs);
 }
 
+std::size_t evaluate_batch(const Engine& engine, std::span<const double> inputs, Workspace& workspace,
+                           std::span<double> outputs) noexcept {
+  const std::size_t ni = engine.input_count(), no = engine.output_count();
+  std::size_t rows = ni > 0 ? inputs.size() / ni : (no > 0 ? outputs.size() / no : 0);
+  if (no > 0) rows = std::min(rows, outputs.size() / no);
+  if (!workspace.belongs_to(engine)) {
+    std::fill(outputs.begin(), outputs.begin() + static_cast<std::ptrdiff_t>(rows * no), kNaN);
+    return rows;
+  }
+  const CompiledEngine& e = engine.compiled();
+  double* reals = WorkspaceAccess::reals(workspace);
+  std::int32_t* ints = WorkspaceAccess::integers(workspace);
+  if (e.semantics == Semantics::Matlab) {
+    for (std::size_t r = 0; r < rows; ++r)
+      detail::evaluate_matlab(e, reals, ints, inputs.subspan(r * ni, ni), outputs.subspan(r * no, no));
+    return rows;
+  }
+  Evaluation evaluation(e, reals, ints);
+  for (std::size_t r = 0; r < rows; ++r) evaluation.run(inputs.subspan(r * ni, ni), outputs.subspan(r * no, no));
+  return rows;
+}
+
 void evaluate(const Engine& engine, std::span<const double> inputs, Workspace& workspace,
               std::span<double> outputs, Trace& trace) {
   std::vector<double> values(engine.output_count(), kNaN);
   std::vector<double> previous_outputs;  // what a Function term read during fuzzification
   if (workspace.belongs_to(engine)) {
-    const double* reals = WorkspaceAccess::reals(workspace) + engine.compiled().reals_last_value;
-    previous_outputs.assign(reals, reals + engine.output_count());
+    const CompiledEngine& e = engine.compiled();
+    double* reals = WorkspaceAccess::reals(workspace);
+    previous_outputs.assign(reals + e.reals_last_value, reals + e.reals_last_value + engine.output_count());
+    // The rules of disabled blocks keep degree 0 and "not fired" in the trace.
+    std::fill(reals + e.reals_rule_degree, reals + e.reals_rule_degree + e.rules.size(), 0.0);
+    std::int32_t* ints = WorkspaceAccess::integers(workspace);
+    std::fill(ints + e.ints_rule_fired, ints + e.ints_rule_fired + e.rules.size(), 0);
   }
   evaluate(engine, inputs, workspace, values);
   std::copy_n(values.begin(), std::min(values.size(), outputs.size()), outputs.begin());

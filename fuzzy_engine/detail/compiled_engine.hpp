@@ -24,8 +24,33 @@ struct GaussianSlot {
   std::int32_t input = 0, slot = 0;
   double mean = 0.0, denominator = 1.0, height = 1.0;  // denominator = 2 sd^2, as fuzzylite computes it
 };
+// The other terms by kind, their parameters in `p` (the type's fields in declaration order,
+// height last), so that fuzzification switches on the kind and inlines the formula; Discrete,
+// Linear and Function terms (Generic) go through `shape`.
+enum class SlotKind : std::uint8_t {
+  Generic,
+  Bell,
+  Binary,
+  Concave,
+  Constant,
+  Cosine,
+  GaussianProduct,
+  PiShape,
+  Ramp,
+  Rectangle,
+  Sigmoid,
+  SigmoidDifference,
+  SigmoidProduct,
+  Spike,
+  SShape,
+  Trapezoid,
+  Triangle,
+  ZShape
+};
 struct ShapeSlot {
   std::int32_t input = 0, slot = 0;
+  SlotKind kind = SlotKind::Generic;
+  double p[6] = {0, 0, 0, 0, 0, 0};
   TermShape shape;
 };
 
