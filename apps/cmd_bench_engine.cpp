@@ -80,7 +80,7 @@ double median(std::vector<double> values) {
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-nlohmann::ordered_json to_json(const FileRecord& f, long batch, std::uint64_t seed) {
+nlohmann::ordered_json to_json(const FileRecord& f, std::uint64_t seed) {
   const fuzzy::BenchmarkRecord& r = f.record;
   nlohmann::ordered_json doc = {{"rulebase", f.path},
                                 {"kind", r.kind},
@@ -89,12 +89,13 @@ nlohmann::ordered_json to_json(const FileRecord& f, long batch, std::uint64_t se
                                 {"terms", r.terms},
                                 {"rules", r.rules},
                                 {"evaluations", r.evaluations},
-                                {"batch", batch},
+                                {"batch", r.batch},
                                 {"seed", seed},
                                 {"native_ns_per_eval", r.native_ns},
                                 {"fuzzylite_ns_per_eval", r.fuzzylite_ns},
                                 {"speedup", r.speedup}};
-  doc["max_abs_diff"] = r.max_abs_diff ? nlohmann::ordered_json(*r.max_abs_diff) : nlohmann::ordered_json(nullptr);
+  doc["max_abs_diff"] =
+      r.max_abs_diff ? nlohmann::ordered_json(*r.max_abs_diff) : nlohmann::ordered_json(nullptr);
   doc["nan_mismatches"] = r.nan_mismatches;
   if (!r.max_abs_diff) doc["compared"] = "no: MATLAB/Octave semantics (fuzzylite evaluates its own)";
   doc["clock"] = "thread CPU time";
@@ -129,8 +130,8 @@ int run_bench(const BenchOptions& options) {
     }
     FileRecord f{file, {}};
     try {
-      f.record = fuzzy::benchmark_against_fuzzylite(*rulebase->model, rulebase->format == "fll" ? rulebase->text : "",
-                                                    bench);
+      f.record = fuzzy::benchmark_against_fuzzylite(*rulebase->model,
+                                                    rulebase->format == "fll" ? rulebase->text : "", bench);
     } catch (const std::exception& e) {
       std::cerr << "fuzzynav bench-engine: error: " << file << ": " << e.what() << "\n";
       failed = true;
@@ -148,7 +149,8 @@ int run_bench(const BenchOptions& options) {
       else
         std::snprintf(diff, sizeof diff, "-");
       std::printf("%-60s %-12s %5zu %5zu %10.1f %12.1f %8.1f %10s\n", file.c_str(), f.record.kind.c_str(),
-                  f.record.terms, f.record.rules, f.record.native_ns, f.record.fuzzylite_ns, f.record.speedup, diff);
+                  f.record.terms, f.record.rules, f.record.native_ns, f.record.fuzzylite_ns, f.record.speedup,
+                  diff);
       std::fflush(stdout);
     }
     records.push_back(std::move(f));
@@ -158,12 +160,12 @@ int run_bench(const BenchOptions& options) {
   if (!several) {
     const FileRecord& f = records.front();
     if (options.json) {
-      std::cout << to_json(f, bench.batch, options.seed).dump(2) << "\n";
+      std::cout << to_json(f, options.seed).dump(2) << "\n";
     } else {
       const fuzzy::BenchmarkRecord& r = f.record;
-      std::printf("rulebase: %s (%zu inputs, %zu outputs, %zu rules, %s)\n", f.path.c_str(), r.inputs, r.outputs,
-                  r.rules, r.kind.c_str());
-      std::printf("evaluations: %ld, interleaved in batches of %ld\n", r.evaluations, bench.batch);
+      std::printf("rulebase: %s (%zu inputs, %zu outputs, %zu rules, %s)\n", f.path.c_str(), r.inputs,
+                  r.outputs, r.rules, r.kind.c_str());
+      std::printf("evaluations: %ld, interleaved in batches of %ld\n", r.evaluations, r.batch);
       std::printf("native:       %10.1f ns/eval (thread CPU time, median over batches)\n", r.native_ns);
       std::printf("fuzzylite:    %10.1f ns/eval\n", r.fuzzylite_ns);
       std::printf("speedup:      %10.1f\n", r.speedup);
@@ -171,7 +173,8 @@ int run_bench(const BenchOptions& options) {
         std::printf("max_abs_diff: %10.3g (NaN mismatches: %ld)\n", *r.max_abs_diff, r.nan_mismatches);
       else
         std::printf("max_abs_diff:          - (MATLAB/Octave semantics: fuzzylite evaluates its own)\n");
-      std::printf("wall clock:   %10.1f / %.1f ns/eval (native / fuzzylite)\n", r.native_wall_ns, r.fuzzylite_wall_ns);
+      std::printf("wall clock:   %10.1f / %.1f ns/eval (native / fuzzylite)\n", r.native_wall_ns,
+                  r.fuzzylite_wall_ns);
     }
     return failed ? kFailure : kSuccess;
   }
@@ -192,7 +195,7 @@ int run_bench(const BenchOptions& options) {
   if (options.json) {
     nlohmann::ordered_json doc;
     doc["records"] = nlohmann::ordered_json::array();
-    for (const FileRecord& f : records) doc["records"].push_back(to_json(f, bench.batch, options.seed));
+    for (const FileRecord& f : records) doc["records"].push_back(to_json(f, options.seed));
     doc["files"] = records.size();
     doc["median_speedup"] = median_speedup;
     doc["min_speedup"] = min_speedup;
@@ -201,9 +204,11 @@ int run_bench(const BenchOptions& options) {
     doc["nan_mismatches"] = nan_mismatches;
     std::cout << doc.dump(2) << "\n";
   } else {
-    std::printf("%zu rulebases: median speedup %.1f, minimum %.1f", records.size(), median_speedup, min_speedup);
+    std::printf("%zu rulebases: median speedup %.1f, minimum %.1f", records.size(), median_speedup,
+                min_speedup);
     for (const auto& [kind, value] : min_by_kind) std::printf("; %s minimum %.1f", kind.c_str(), value);
-    std::printf("\nmax_abs_diff over the compared files: %.3g (NaN mismatches: %ld)\n", max_abs_diff, nan_mismatches);
+    std::printf("\nmax_abs_diff over the compared files: %.3g (NaN mismatches: %ld)\n", max_abs_diff,
+                nan_mismatches);
   }
   return failed ? kFailure : kSuccess;
 }
@@ -212,13 +217,16 @@ const CommandRegistration registration{Command{
     "bench-engine", "Time the native engine against fuzzylite on the same random inputs (speedup, max diff)",
     80, [](CLI::App& sub) -> Runner {
       auto options = std::make_shared<BenchOptions>();
-      sub.add_option("rulebase", options->rulebases,
-                     "Rulebase files (.fll, .json, .fis, .fcl), or directories (every .fll, .fcl, .fis in them)")
+      sub.add_option(
+             "rulebase", options->rulebases,
+             "Rulebase files (.fll, .json, .fis, .fcl), or directories (every .fll, .fcl, .fis in them)")
           ->required();
-      sub.add_flag("--json", options->json,
-                   "Print JSON: native_ns_per_eval, fuzzylite_ns_per_eval, speedup, max_abs_diff, ... (several "
-                   "files: a list of records with the median and minimum speedup)");
-      sub.add_option("--n", options->n, "Number of random input vectors per file, 1 to 1000000 (default 20000)")
+      sub.add_flag(
+          "--json", options->json,
+          "Print JSON: native_ns_per_eval, fuzzylite_ns_per_eval, speedup, max_abs_diff, ... (several "
+          "files: a list of records with the median and minimum speedup)");
+      sub.add_option("--n", options->n,
+                     "Number of random input vectors per file, 1 to 1000000 (default 20000)")
           ->check(whole_number(1, kMaxN));
       sub.add_option("--seed", options->seed, "Seed of the random inputs, a whole number >= 0 (default 1)")
           ->check(whole_number());

@@ -305,7 +305,8 @@ int run_csv(const LoadedRulebase& rulebase, const EvalOptions& options) {
   std::vector<std::size_t> column_input;
   bool mapped = false;
   std::vector<double> inputs(model.inputs.size());
-  std::vector<double> outputs(model.outputs.size());
+  std::vector<double> rows;  // the rows' inputs, one row after the other
+  std::size_t evaluated_rows = 0;
   std::string result;
   for (std::size_t o = 0; o < model.outputs.size(); ++o) result += (o ? "," : "") + model.outputs[o].name;
   result += "\n";
@@ -357,8 +358,17 @@ int run_csv(const LoadedRulebase& rulebase, const EvalOptions& options) {
             "'" + cells[c].text + "' is not a number (input '" + model.inputs[column_input[c]].name + "')");
       inputs[column_input[c]] = *value;
     }
-    evaluator->evaluate(inputs, outputs);
-    for (std::size_t o = 0; o < outputs.size(); ++o) result += (o ? "," : "") + full_precision(outputs[o]);
+    rows.insert(rows.end(), inputs.begin(), inputs.end());
+    ++evaluated_rows;
+  }
+  // Every row read and checked first, then all evaluated in one batch (the rows in file order,
+  // lock-previous carrying from one to the next as before).
+  const std::size_t no = model.outputs.size();
+  const std::size_t row_count = evaluated_rows;
+  std::vector<double> outputs(row_count * no);
+  evaluator->evaluate_rows(rows, outputs);
+  for (std::size_t r = 0; r < row_count; ++r) {
+    for (std::size_t o = 0; o < no; ++o) result += (o ? "," : "") + full_precision(outputs[r * no + o]);
     result += "\n";
   }
   std::cout << result;  // only once every row was read and evaluated: no partial output

@@ -102,7 +102,8 @@ const char* const kCorpus[] = {
 Fixture& corpus(std::size_t index) {
   static std::vector<std::unique_ptr<Fixture>> fixtures(std::size(kCorpus));
   if (!fixtures[index])
-    fixtures[index] = std::make_unique<Fixture>((std::string(FUZZYNAV_SOURCE_DIR "/") + kCorpus[index]).c_str());
+    fixtures[index] =
+        std::make_unique<Fixture>((std::string(FUZZYNAV_SOURCE_DIR "/") + kCorpus[index]).c_str());
   return *fixtures[index];
 }
 
@@ -138,7 +139,8 @@ void native_batch(benchmark::State& state, std::size_t index) {
   std::vector<double> outputs(kRows * no);
   std::size_t block = 0;
   for (auto _ : state) {
-    fz::evaluate_batch(engine, std::span<const double>(inputs).subspan((block++ & 3) * kRows * ni, kRows * ni),
+    fz::evaluate_batch(engine,
+                       std::span<const double>(inputs).subspan((block++ & 3) * kRows * ni, kRows * ni),
                        workspace, outputs);
     benchmark::DoNotOptimize(outputs.data());
   }
@@ -172,4 +174,3 @@ const bool kRegistered = [] {
 }  // namespace
 
 BENCHMARK_MAIN();
-

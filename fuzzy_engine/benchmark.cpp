@@ -50,7 +50,8 @@ std::string inference_kind(const EngineModel& model) {
       continue;
     }
     for (const Term& term : out.terms) {
-      const bool ts = std::holds_alternative<Constant>(term.shape) || std::holds_alternative<Linear>(term.shape) ||
+      const bool ts = std::holds_alternative<Constant>(term.shape) ||
+                      std::holds_alternative<Linear>(term.shape) ||
                       std::holds_alternative<Function>(term.shape);
       (ts ? sugeno : tsukamoto) = true;
     }
@@ -89,13 +90,32 @@ BenchmarkRecord benchmark_against_fuzzylite(const EngineModel& model, std::strin
       x[k * inputs + i] = std::uniform_real_distribution<double>(lo, hi)(rng);
     }
   std::vector<double> native_out(n * outputs), reference_out(n * outputs);
-  std::vector<fl::InputVariable*> fl_inputs(reference->inputVariables().begin(), reference->inputVariables().end());
+  std::vector<fl::InputVariable*> fl_inputs(reference->inputVariables().begin(),
+                                            reference->inputVariables().end());
   std::vector<fl::OutputVariable*> fl_outputs(reference->outputVariables().begin(),
                                               reference->outputVariables().end());
 
   using Clock = std::chrono::steady_clock;
   std::vector<double> native_ns, reference_ns, native_wall_ns, reference_wall_ns;
-  const auto batch = static_cast<std::size_t>(std::max<long>(1, options.batch));
+  // Reading the thread CPU clock is a system call (about a microsecond on a virtual machine):
+  // a batch of 200 evaluations of 5 ns would be 50% clock. A warm-up pass (untimed, then
+  // discarded: the workspace is reset) sizes the batches so that a native batch takes at
+  // least kBatchNs, keeping at least five batches for the median.
+  constexpr double kBatchNs = 50'000.0;
+  std::size_t batch = static_cast<std::size_t>(std::max<long>(1, options.batch));
+  {
+    const std::size_t warm = std::min<std::size_t>(n, 2048);
+    const double w0 = thread_cpu_ns();
+    for (std::size_t k = 0; k < warm; ++k)
+      evaluate(engine, std::span<const double>(x.data() + k * inputs, inputs), workspace,
+               std::span<double>(native_out.data() + k * outputs, outputs));
+    const double per_eval = (thread_cpu_ns() - w0) / static_cast<double>(warm);
+    workspace.reset();
+    if (per_eval > 0) batch = std::max(batch, static_cast<std::size_t>(std::ceil(kBatchNs / per_eval)));
+    batch = std::min(
+        batch, std::max<std::size_t>(static_cast<std::size_t>(std::max<long>(1, options.batch)), n / 5));
+  }
+  record.batch = static_cast<long>(batch);
   for (std::size_t begin = 0; begin < n; begin += batch) {
     const std::size_t end = std::min(n, begin + batch);
     const double c0 = thread_cpu_ns();

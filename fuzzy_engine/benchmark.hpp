@@ -15,7 +15,9 @@ namespace fuzzynav::fuzzy {
 struct BenchmarkOptions {
   long evaluations = 20000;
   std::uint64_t seed = 1;
-  long batch = 200;  // evaluations per timed batch of one engine; batches alternate
+  // The smallest number of evaluations per timed batch of one engine (batches alternate); the
+  // batches grow so that a native batch takes >= 50 us, as long as there are >= 5 of them.
+  long batch = 200;
 };
 
 // What kind of inference a model does: Mamdani (every enabled output has an integral
@@ -27,6 +29,7 @@ struct BenchmarkRecord {
   std::string kind;  // inference_kind
   std::size_t inputs = 0, outputs = 0, terms = 0, rules = 0;
   long evaluations = 0;
+  long batch = 0;  // evaluations per timed batch
   // Medians over batches of the thread CPU time per evaluation, and of the wall clock.
   double native_ns = 0, fuzzylite_ns = 0, native_wall_ns = 0, fuzzylite_wall_ns = 0;
   double speedup = 0;  // fuzzylite_ns / native_ns

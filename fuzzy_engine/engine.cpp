@@ -129,7 +129,8 @@ class Compiler {
           else if constexpr (std::is_same_v<T, Cosine>)
             set(K::Cosine, {t.center, t.width, t.height});
           else if constexpr (std::is_same_v<T, GaussianProduct>)
-            set(K::GaussianProduct, {t.mean_a, t.standard_deviation_a, t.mean_b, t.standard_deviation_b, t.height});
+            set(K::GaussianProduct,
+                {t.mean_a, t.standard_deviation_a, t.mean_b, t.standard_deviation_b, t.height});
           else if constexpr (std::is_same_v<T, PiShape>)
             set(K::PiShape, {t.bottom_left, t.top_left, t.top_right, t.bottom_right, t.height});
           else if constexpr (std::is_same_v<T, Ramp>)

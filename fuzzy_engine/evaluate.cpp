@@ -139,18 +139,46 @@ void clip_product_and_sum(double* aggregated, const double* const* rows, const d
   clip_and_sum(true, aggregated, rows, degrees, count, padded, x, weighted_sum, sum);
 }
 
+// The Centroid's sums of y[i] * x[i] and y[i] over i < n, as 16 partial sums: one running sum
+// would be a chain of n dependent additions (4 cycles each). The order of the additions
+// differs from fuzzylite's one running sum: the results agree to ~1e-16 relative.
+FUZZYNAV_KERNEL
+void centroid_sums(const double* __restrict y, const double* __restrict x, std::size_t n,
+                   double& weighted_sum, double& sum) noexcept {
+  double num[16] = {}, den[16] = {};
+  std::size_t i = 0;
+  for (; i + 16 <= n; i += 16)
+    for (std::size_t l = 0; l < 16; ++l) {
+      num[l] += y[i + l] * x[i + l];
+      den[l] += y[i + l];
+    }
+  for (std::size_t l = 0; i < n; ++i, ++l) {
+    num[l] += y[i] * x[i];
+    den[l] += y[i];
+  }
+  double a = 0.0, b = 0.0;
+  for (std::size_t l = 0; l < 16; ++l) {
+    a += num[l];
+    b += den[l];
+  }
+  weighted_sum = a;
+  sum = b;
+}
+
 // The general aggregation: fuzzylite's fold mu = S(mu, I(term(x), degree)) from mu = 0, one
 // activated term after the other, with the operators fixed at compile time of this function.
 template <TNorm kImplication, SNorm kAggregation>
-void fold_activation(double* __restrict aggregated, const double* __restrict row, double degree,
-                     std::size_t n) noexcept {
+__attribute__((always_inline)) inline void fold_activation(double* __restrict aggregated,
+                                                           const double* __restrict row, double degree,
+                                                           std::size_t n) noexcept {
   for (std::size_t i = 0; i < n; ++i)
     aggregated[i] = snorm(kAggregation, aggregated[i], tnorm(kImplication, row[i], degree));
 }
 
 template <TNorm kImplication>
-void fold_activation(SNorm aggregation, double* aggregated, const double* row, double degree,
-                     std::size_t n) noexcept {
+__attribute__((always_inline)) inline void fold_activation(SNorm aggregation, double* aggregated,
+                                                           const double* row, double degree,
+                                                           std::size_t n) noexcept {
   switch (aggregation) {
 #define FUZZYNAV_CASE(S) \
   case SNorm::S:         \
@@ -168,6 +196,9 @@ void fold_activation(SNorm aggregation, double* aggregated, const double* row, d
   }
 }
 
+// (Built for AVX2 and the baseline like the kernels above: every (implication, aggregation)
+// loop is inlined here, so each is vectorized 4 doubles wide where the CPU has AVX2.)
+FUZZYNAV_KERNEL
 void fold_activation(TNorm implication, SNorm aggregation, double* aggregated, const double* row,
                      double degree, std::size_t n) noexcept {
   switch (implication) {
@@ -239,8 +270,9 @@ class Evaluation {
 
   // A slot's membership: a switch over the kinds with each formula inline (term_membership.hpp;
   // bit-identical to fuzzylite's), the rest through the variant.
-  __attribute__((always_inline)) static double kernel(const detail::ShapeSlot& s, double x, std::span<const double> inputs,
-                       std::span<const double> outputs) noexcept {
+  __attribute__((always_inline)) static double kernel(const detail::ShapeSlot& s, double x,
+                                                      std::span<const double> inputs,
+                                                      std::span<const double> outputs) noexcept {
     using K = detail::SlotKind;
     const double* p = s.p;
     switch (s.kind) {
@@ -427,16 +459,22 @@ class Evaluation {
   void trigger(std::size_t r, const detail::BlockSpec& block) noexcept {
     const detail::RuleSpec& rule = e_.rules[r];
     double degree = reals_[e_.reals_rule_degree + r];
-    if (!rule.enabled || !detail::fires(degree)) return;
-    ints_[e_.ints_rule_fired + r] = 1;
+    if (!rule.enabled) return;
+    // Without a branch on whether the rule fires (as good as random over varied inputs): the
+    // activation is written in the next free entry either way and counted only if it fires.
+    // (The entry exists: an output's list has room for every consequent naming it.)
+    const std::int32_t fire = detail::fires(degree) ? 1 : 0;
+    ints_[e_.ints_rule_fired + r] = fire;
     const detail::ConsequentSpec* consequent = e_.consequents.data() + rule.consequent_begin;
     for (std::uint32_t c = 0; c < rule.consequent_count; ++c, ++consequent) {
       if (!consequent->output_enabled) continue;
       degree = apply_hedges(degree, consequent->hedge_begin, consequent->hedge_count);
-      const auto count = static_cast<std::size_t>(ints_[consequent->ints_activation_count]++);
+      std::int32_t& counter = ints_[consequent->ints_activation_count];
+      const auto count = static_cast<std::size_t>(counter);
       reals_[consequent->reals_activation_degree + count] = degree;
       ints_[consequent->ints_activation_term + count] = consequent->term;
       ints_[consequent->ints_activation_implication + count] = static_cast<std::int32_t>(block.implication);
+      counter += fire;
     }
   }
 
@@ -646,12 +684,7 @@ class Evaluation {
     const double* x = out.x.data();
     switch (out.defuzzifier.kind) {
       case DefuzzifierKind::Centroid: {
-        if (!have_sums) {
-          for (int i = 0; i < resolution; ++i) {
-            weighted_sum += y[i] * x[i];
-            sum += y[i];
-          }
-        }
+        if (!have_sums) centroid_sums(y, x, static_cast<std::size_t>(resolution), weighted_sum, sum);
         return weighted_sum / sum;
       }
       case DefuzzifierKind::Bisector: {
@@ -738,8 +771,9 @@ class Evaluation {
       else if (const auto* linear = std::get_if<Linear>(&shape))
         z = detail::membership_of(*linear, inputs);
       else
-        z = type == WeightedType::TakagiSugeno ? slot_membership(shape, w, inputs, outputs)
-                                               : tsukamoto(shape, w, out.minimum, out.maximum, inputs, outputs);
+        z = type == WeightedType::TakagiSugeno
+                ? slot_membership(shape, w, inputs, outputs)
+                : tsukamoto(shape, w, out.minimum, out.maximum, inputs, outputs);
       sum += w * z;
       weights += w;
     }
@@ -807,7 +841,8 @@ std::size_t evaluate_batch(const Engine& engine, std::span<const double> inputs,
     return rows;
   }
   Evaluation evaluation(e, reals, ints);
-  for (std::size_t r = 0; r < rows; ++r) evaluation.run(inputs.subspan(r * ni, ni), outputs.subspan(r * no, no));
+  for (std::size_t r = 0; r < rows; ++r)
+    evaluation.run(inputs.subspan(r * ni, ni), outputs.subspan(r * no, no));
   return rows;
 }
 

@@ -21,6 +21,9 @@ class NativeEvaluator final : public Evaluator {
   void evaluate(std::span<const double> inputs, std::span<double> outputs) override {
     fuzzy::evaluate(engine_, inputs, workspace_, outputs);
   }
+  void evaluate_rows(std::span<const double> inputs, std::span<double> outputs) override {
+    fuzzy::evaluate_batch(engine_, inputs, workspace_, outputs);
+  }
   void reset() override { workspace_.reset(); }
   std::unique_ptr<Evaluator> clone() const override { return std::make_unique<NativeEvaluator>(engine_); }
   std::string_view backend() const override { return kBackends[0]; }

@@ -20,6 +20,15 @@ class Evaluator {
   // inputs in the model's input order; one value per output variable (NaN where undefined).
   // Keeps lock-previous state between calls, like one fuzzylite engine.
   virtual void evaluate(std::span<const double> inputs, std::span<double> outputs) = 0;
+  // Rows one after the other: `inputs` holds rows x input_count() values, `outputs` receives
+  // rows x output_count() values, as that many evaluate() calls would (the native backend
+  // evaluates them with fuzzy::evaluate_batch, doing the per-call work once).
+  virtual void evaluate_rows(std::span<const double> inputs, std::span<double> outputs) {
+    const std::size_t ni = input_count(), no = output_count();
+    const std::size_t rows = ni > 0 ? inputs.size() / ni : (no > 0 ? outputs.size() / no : 0);
+    for (std::size_t r = 0; r < rows && (r + 1) * no <= outputs.size(); ++r)
+      evaluate(inputs.subspan(r * ni, ni), outputs.subspan(r * no, no));
+  }
   virtual void reset() = 0;                              // forget previous values
   virtual std::unique_ptr<Evaluator> clone() const = 0;  // a fresh one, e.g. for another thread
   virtual std::string_view backend() const = 0;          // "native" or "fuzzylite"

@@ -1,6 +1,7 @@
 fuzzynav_add_test(fuzzy_engine
   SOURCES test_names.cpp test_function.cpp test_terms.cpp test_operators.cpp test_engine.cpp test_matlab.cpp random_model.cpp
           test_terms_vs_fuzzylite.cpp test_engine_vs_fuzzylite.cpp test_interval.cpp test_coverage.cpp
+          test_batch.cpp
   LIBS fuzzynav::fuzzy_engine PkgConfig::FUZZYLITE)
 
 # Replaces the global operator new to count allocations: its own executable.
