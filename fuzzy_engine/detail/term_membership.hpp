@@ -9,8 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <span>
 
 #include "fuzzy_engine/fl_compare.hpp"
@@ -96,41 +94,30 @@ inline double membership_of(const Linear& t, std::span<const double> inputs) noe
   return result;
 }
 
-// Triangle, Trapezoid, SShape and ZShape (with Gaussian the common input terms) without branches: with
-// inputs spread over the range, the case distinctions below are as good as random, and a
-// mispredicted branch costs more than computing every case. Every candidate is computed with
-// the same expression as in fuzzylite's branch (so the result is bit-identical) and the
-// conditions select one; the conditions are fuzzylite's, in its order (the first that holds
-// wins, so they are applied last to first). `|` and `&` instead of `||` and `&&`: no branches.
-inline double pick(bool condition, double a, double b) noexcept {
-  std::uint64_t ua, ub;
-  std::memcpy(&ua, &a, sizeof ua);
-  std::memcpy(&ub, &b, sizeof ub);
-  const std::uint64_t mask = 0 - static_cast<std::uint64_t>(condition);
-  const std::uint64_t u = (ua & mask) | (ub & ~mask);
-  double r;
-  std::memcpy(&r, &u, sizeof r);
-  return r;
-}
-// fl_eq/fl_lt/fl_gt/fl_le for a non-NaN x (then fl_eq's "both NaN" case is false).
-inline bool eq_nb(double x, double b) noexcept { return (x == b) | (std::fabs(x - b) < kMachEps); }
-inline bool lt_nb(double x, double b) noexcept { return !eq_nb(x, b) & (x < b); }
-inline bool gt_nb(double x, double b) noexcept { return !eq_nb(x, b) & (x > b); }
-inline bool le_nb(double x, double b) noexcept { return eq_nb(x, b) | (x < b); }
-
-// s_shape and z_shape for a non-NaN x (the callers check), branch-free as above.
 inline double s_shape(double x, double start, double end) noexcept {
-  const double r1 = (x - start) / (end - start), r2 = (x - end) / (end - start);
-  double v = pick(lt_nb(x, end), 1.0 - 2.0 * r2 * r2, 1.0);
-  v = pick(le_nb(x, 0.5 * (start + end)), 2.0 * r1 * r1, v);
-  return pick(le_nb(x, start), 0.0, v);
+  if (fl_le(x, start)) return 0.0;
+  if (fl_le(x, 0.5 * (start + end))) {
+    const double r = (x - start) / (end - start);
+    return 2.0 * r * r;
+  }
+  if (fl_lt(x, end)) {
+    const double r = (x - end) / (end - start);
+    return 1.0 - 2.0 * r * r;
+  }
+  return 1.0;
 }
 
 inline double z_shape(double x, double start, double end) noexcept {
-  const double r1 = (x - start) / (end - start), r2 = (x - end) / (end - start);
-  double v = pick(lt_nb(x, end), 2.0 * r2 * r2, 0.0);
-  v = pick(le_nb(x, 0.5 * (start + end)), 1.0 - 2.0 * r1 * r1, v);
-  return pick(le_nb(x, start), 1.0, v);
+  if (fl_le(x, start)) return 1.0;
+  if (fl_le(x, 0.5 * (start + end))) {
+    const double r = (x - start) / (end - start);
+    return 1.0 - 2.0 * r * r;
+  }
+  if (fl_lt(x, end)) {
+    const double r = (x - end) / (end - start);
+    return 2.0 * r * r;
+  }
+  return 0.0;
 }
 
 inline double membership_of(const PiShape& t, double x) noexcept {
@@ -187,31 +174,32 @@ inline double membership_of(const SShape& t, double x) noexcept {
   return t.height * s_shape(x, t.start, t.end);
 }
 
-// The cases of fuzzylite's Trapezoid, first to last:
-// x < a or x > d: 0; x < b: rising (1 for a = -inf); x <= c: 1; x < d: falling (1 for
-// d = inf); else (x within 1e-6 of d) 1 for d = inf, 0.
 inline double membership_of(const Trapezoid& t, double x) noexcept {
-  const double a = t.vertex_a, b = t.vertex_b, c = t.vertex_c, d = t.vertex_d, h = t.height;
-  const double zero = h * 0.0, one = h * 1.0;
-  const double rising = pick(a == -INFINITY, one, h * fl_min(1.0, (x - a) / (b - a)));
-  const double falling = pick(d == INFINITY, one, h * (d - x) / (d - c));
-  double v = pick(d == INFINITY, one, zero);
-  v = pick(lt_nb(x, d), falling, v);
-  v = pick(le_nb(x, c), one, v);
-  v = pick(lt_nb(x, b), rising, v);
-  v = pick(lt_nb(x, a) | gt_nb(x, d), zero, v);
-  return pick(is_nan(x), x, v);
+  if (is_nan(x)) return x;
+  if (fl_lt(x, t.vertex_a) || fl_gt(x, t.vertex_d)) return t.height * 0.0;
+  if (fl_lt(x, t.vertex_b)) {
+    if (t.vertex_a == -INFINITY) return t.height * 1.0;
+    return t.height * fl_min(1.0, (x - t.vertex_a) / (t.vertex_b - t.vertex_a));
+  }
+  if (fl_le(x, t.vertex_c)) return t.height * 1.0;
+  if (fl_lt(x, t.vertex_d)) {
+    if (t.vertex_d == INFINITY) return t.height * 1.0;
+    return t.height * (t.vertex_d - x) / (t.vertex_d - t.vertex_c);
+  }
+  if (t.vertex_d == INFINITY) return t.height * 1.0;
+  return t.height * 0.0;
 }
 
 inline double membership_of(const Triangle& t, double x) noexcept {
-  const double a = t.vertex_a, b = t.vertex_b, c = t.vertex_c, h = t.height;
-  const double zero = h * 0.0, one = h * 1.0;
-  const double left = pick(a == -INFINITY, one, h * (x - a) / (b - a));
-  const double right = pick(c == INFINITY, one, h * (c - x) / (c - b));
-  double v = pick(lt_nb(x, b), left, right);
-  v = pick(eq_nb(x, b), one, v);
-  v = pick(lt_nb(x, a) | gt_nb(x, c), zero, v);
-  return pick(is_nan(x), x, v);
+  if (is_nan(x)) return x;
+  if (fl_lt(x, t.vertex_a) || fl_gt(x, t.vertex_c)) return t.height * 0.0;
+  if (fl_eq(x, t.vertex_b)) return t.height * 1.0;
+  if (fl_lt(x, t.vertex_b)) {
+    if (t.vertex_a == -INFINITY) return t.height * 1.0;
+    return t.height * (x - t.vertex_a) / (t.vertex_b - t.vertex_a);
+  }
+  if (t.vertex_c == INFINITY) return t.height * 1.0;
+  return t.height * (t.vertex_c - x) / (t.vertex_c - t.vertex_b);
 }
 
 inline double membership_of(const ZShape& t, double x) noexcept {
