@@ -3,7 +3,7 @@
 // fuzzynav tune RULEBASE --list-parameters: the tunable parameters, NAME VALUE LOWER UPPER.
 // The work is the tune library's (tune/tune.hpp); this file parses options, loads the inputs
 // the way `bench` loads them and prints.
-#include <CLI/CLI.hpp>
+#include <CLI/App.hpp>
 
 #include <algorithm>
 #include <cstdio>

@@ -139,18 +139,46 @@ void clip_product_and_sum(double* aggregated, const double* const* rows, const d
   clip_and_sum(true, aggregated, rows, degrees, count, padded, x, weighted_sum, sum);
 }
 
+// The Centroid's sums of y[i] * x[i] and y[i] over i < n, as 16 partial sums: one running sum
+// would be a chain of n dependent additions (4 cycles each). The order of the additions
+// differs from fuzzylite's one running sum: the results agree to ~1e-16 relative.
+FUZZYNAV_KERNEL
+void centroid_sums(const double* __restrict y, const double* __restrict x, std::size_t n,
+                   double& weighted_sum, double& sum) noexcept {
+  double num[16] = {}, den[16] = {};
+  std::size_t i = 0;
+  for (; i + 16 <= n; i += 16)
+    for (std::size_t l = 0; l < 16; ++l) {
+      num[l] += y[i + l] * x[i + l];
+      den[l] += y[i + l];
+    }
+  for (std::size_t l = 0; i < n; ++i, ++l) {
+    num[l] += y[i] * x[i];
+    den[l] += y[i];
+  }
+  double a = 0.0, b = 0.0;
+  for (std::size_t l = 0; l < 16; ++l) {
+    a += num[l];
+    b += den[l];
+  }
+  weighted_sum = a;
+  sum = b;
+}
+
 // The general aggregation: fuzzylite's fold mu = S(mu, I(term(x), degree)) from mu = 0, one
 // activated term after the other, with the operators fixed at compile time of this function.
 template <TNorm kImplication, SNorm kAggregation>
-void fold_activation(double* __restrict aggregated, const double* __restrict row, double degree,
-                     std::size_t n) noexcept {
+__attribute__((always_inline)) inline void fold_activation(double* __restrict aggregated,
+                                                           const double* __restrict row, double degree,
+                                                           std::size_t n) noexcept {
   for (std::size_t i = 0; i < n; ++i)
     aggregated[i] = snorm(kAggregation, aggregated[i], tnorm(kImplication, row[i], degree));
 }
 
 template <TNorm kImplication>
-void fold_activation(SNorm aggregation, double* aggregated, const double* row, double degree,
-                     std::size_t n) noexcept {
+__attribute__((always_inline)) inline void fold_activation(SNorm aggregation, double* aggregated,
+                                                           const double* row, double degree,
+                                                           std::size_t n) noexcept {
   switch (aggregation) {
 #define FUZZYNAV_CASE(S) \
   case SNorm::S:         \
@@ -168,6 +196,9 @@ void fold_activation(SNorm aggregation, double* aggregated, const double* row, d
   }
 }
 
+// (Built for AVX2 and the baseline like the kernels above: every (implication, aggregation)
+// loop is inlined here, so each is vectorized 4 doubles wide where the CPU has AVX2.)
+FUZZYNAV_KERNEL
 void fold_activation(TNorm implication, SNorm aggregation, double* aggregated, const double* row,
                      double degree, std::size_t n) noexcept {
   switch (implication) {
@@ -196,10 +227,8 @@ class Evaluation {
     set_inputs(inputs);
     fuzzify();
     for (const OutputSpec& out : e_.outputs) ints_[out.ints_activation_count] = 0;
-    double* degree = reals_ + e_.reals_rule_degree;
-    std::int32_t* fired = ints_ + e_.ints_rule_fired;
-    std::fill(degree, degree + e_.rules.size(), 0.0);
-    std::fill(fired, fired + e_.rules.size(), 0);
+    // (The rules' degrees and fired flags are not cleared: every enabled block writes its
+    // rules' degrees before reading them, and only a trace reads the flags; it clears them.)
     for (const detail::BlockSpec& block : e_.blocks)
       if (block.enabled) activate(block);
     for (std::size_t o = 0; o < e_.outputs.size(); ++o) {
@@ -227,8 +256,7 @@ class Evaluation {
     }
     const std::span<const double> inputs(in, e_.inputs.size());
     const std::span<const double> outputs = output_values();  // a Function term may read them
-    for (const detail::ShapeSlot& s : e_.shape_slots)
-      value[s.slot] = membership(s.shape, in[s.input], inputs, outputs);
+    for (const detail::ShapeSlot& s : e_.shape_slots) value[s.slot] = kernel(s, in[s.input], inputs, outputs);
     double* hedged = value + e_.slot_count;
     for (std::size_t h = 0; h < e_.hedged_values.size(); ++h) {
       const detail::HedgedValue& v = e_.hedged_values[h];
@@ -238,6 +266,70 @@ class Evaluation {
     bool nan = false;
     for (std::size_t v = 0; v < e_.static_value_count; ++v) nan |= value[v] != value[v];
     values_have_nan_ = nan;
+  }
+
+  // A slot's membership: a switch over the kinds with each formula inline (term_membership.hpp;
+  // bit-identical to fuzzylite's), the rest through the variant.
+  __attribute__((always_inline)) static double kernel(const detail::ShapeSlot& s, double x,
+                                                      std::span<const double> inputs,
+                                                      std::span<const double> outputs) noexcept {
+    using K = detail::SlotKind;
+    const double* p = s.p;
+    switch (s.kind) {
+      case K::Bell:
+        return detail::membership_of(Bell{p[0], p[1], p[2], p[3]}, x);
+      case K::Binary:
+        return detail::membership_of(Binary{p[0], p[1], p[2]}, x);
+      case K::Concave:
+        return detail::membership_of(Concave{p[0], p[1], p[2]}, x);
+      case K::Constant:
+        return p[0];
+      case K::Cosine:
+        return detail::membership_of(Cosine{p[0], p[1], p[2]}, x);
+      case K::GaussianProduct:
+        return detail::membership_of(GaussianProduct{p[0], p[1], p[2], p[3], p[4]}, x);
+      case K::PiShape:
+        return detail::membership_of(PiShape{p[0], p[1], p[2], p[3], p[4]}, x);
+      case K::Ramp:
+        return detail::membership_of(Ramp{p[0], p[1], p[2]}, x);
+      case K::Rectangle:
+        return detail::membership_of(Rectangle{p[0], p[1], p[2]}, x);
+      case K::Sigmoid:
+        return detail::membership_of(Sigmoid{p[0], p[1], p[2]}, x);
+      case K::SigmoidDifference:
+        return detail::membership_of(SigmoidDifference{p[0], p[1], p[2], p[3], p[4]}, x);
+      case K::SigmoidProduct:
+        return detail::membership_of(SigmoidProduct{p[0], p[1], p[2], p[3], p[4]}, x);
+      case K::Spike:
+        return detail::membership_of(Spike{p[0], p[1], p[2]}, x);
+      case K::SShape:
+        return detail::membership_of(SShape{p[0], p[1], p[2]}, x);
+      case K::Trapezoid:
+        return detail::membership_of(Trapezoid{p[0], p[1], p[2], p[3], p[4]}, x);
+      case K::Triangle:
+        return detail::membership_of(Triangle{p[0], p[1], p[2], p[3]}, x);
+      case K::ZShape:
+        return detail::membership_of(ZShape{p[0], p[1], p[2]}, x);
+      case K::Generic:
+        break;
+    }
+    return slot_membership(s.shape, x, inputs, outputs);
+  }
+
+  // The membership functions inline (term_membership.hpp), dispatched on the term's type.
+  static double slot_membership(const TermShape& shape, double x, std::span<const double> inputs,
+                                std::span<const double> outputs) noexcept {
+    return std::visit(
+        [&](const auto& term) -> double {
+          using T = std::decay_t<decltype(term)>;
+          if constexpr (std::is_same_v<T, Linear>)
+            return detail::membership_of(term, inputs);
+          else if constexpr (std::is_same_v<T, Function>)
+            return evaluate_function(term.program, x, inputs, outputs);
+          else
+            return detail::membership_of(term, x);
+        },
+        shape);
   }
 
   // The output variables' values as fuzzylite's OutputVariable::getValue() returns them now:
@@ -367,16 +459,22 @@ class Evaluation {
   void trigger(std::size_t r, const detail::BlockSpec& block) noexcept {
     const detail::RuleSpec& rule = e_.rules[r];
     double degree = reals_[e_.reals_rule_degree + r];
-    if (!rule.enabled || !detail::fires(degree)) return;
-    ints_[e_.ints_rule_fired + r] = 1;
+    if (!rule.enabled) return;
+    // Without a branch on whether the rule fires (as good as random over varied inputs): the
+    // activation is written in the next free entry either way and counted only if it fires.
+    // (The entry exists: an output's list has room for every consequent naming it.)
+    const std::int32_t fire = detail::fires(degree) ? 1 : 0;
+    ints_[e_.ints_rule_fired + r] = fire;
     const detail::ConsequentSpec* consequent = e_.consequents.data() + rule.consequent_begin;
     for (std::uint32_t c = 0; c < rule.consequent_count; ++c, ++consequent) {
       if (!consequent->output_enabled) continue;
       degree = apply_hedges(degree, consequent->hedge_begin, consequent->hedge_count);
-      const auto count = static_cast<std::size_t>(ints_[consequent->ints_activation_count]++);
+      std::int32_t& counter = ints_[consequent->ints_activation_count];
+      const auto count = static_cast<std::size_t>(counter);
       reals_[consequent->reals_activation_degree + count] = degree;
       ints_[consequent->ints_activation_term + count] = consequent->term;
       ints_[consequent->ints_activation_implication + count] = static_cast<std::int32_t>(block.implication);
+      counter += fire;
     }
   }
 
@@ -586,12 +684,7 @@ class Evaluation {
     const double* x = out.x.data();
     switch (out.defuzzifier.kind) {
       case DefuzzifierKind::Centroid: {
-        if (!have_sums) {
-          for (int i = 0; i < resolution; ++i) {
-            weighted_sum += y[i] * x[i];
-            sum += y[i];
-          }
-        }
+        if (!have_sums) centroid_sums(y, x, static_cast<std::size_t>(resolution), weighted_sum, sum);
         return weighted_sum / sum;
       }
       case DefuzzifierKind::Bisector: {
@@ -671,9 +764,16 @@ class Evaluation {
     for (std::size_t k = 0; k < count; ++k) {
       const double w = degree[k];
       const TermShape& shape = out.terms[static_cast<std::size_t>(term[k])];
-      const double z = type == WeightedType::TakagiSugeno
-                           ? membership(shape, w, inputs, outputs)
-                           : tsukamoto(shape, w, out.minimum, out.maximum, inputs, outputs);
+      double z;
+      // Constant and Linear terms (the common Takagi-Sugeno case) are their value either way.
+      if (const auto* constant = std::get_if<Constant>(&shape))
+        z = constant->value;
+      else if (const auto* linear = std::get_if<Linear>(&shape))
+        z = detail::membership_of(*linear, inputs);
+      else
+        z = type == WeightedType::TakagiSugeno
+                ? slot_membership(shape, w, inputs, outputs)
+                : tsukamoto(shape, w, out.minimum, out.maximum, inputs, outputs);
       sum += w * z;
       weights += w;
     }
@@ -723,13 +823,41 @@ void evaluate(const Engine& engine, std::span<const double> inputs, Workspace& w
   Evaluation(e, reals, ints).run(inputs, outputs);
 }
 
+std::size_t evaluate_batch(const Engine& engine, std::span<const double> inputs, Workspace& workspace,
+                           std::span<double> outputs) noexcept {
+  const std::size_t ni = engine.input_count(), no = engine.output_count();
+  std::size_t rows = ni > 0 ? inputs.size() / ni : (no > 0 ? outputs.size() / no : 0);
+  if (no > 0) rows = std::min(rows, outputs.size() / no);
+  if (!workspace.belongs_to(engine)) {
+    std::fill(outputs.begin(), outputs.begin() + static_cast<std::ptrdiff_t>(rows * no), kNaN);
+    return rows;
+  }
+  const CompiledEngine& e = engine.compiled();
+  double* reals = WorkspaceAccess::reals(workspace);
+  std::int32_t* ints = WorkspaceAccess::integers(workspace);
+  if (e.semantics == Semantics::Matlab) {
+    for (std::size_t r = 0; r < rows; ++r)
+      detail::evaluate_matlab(e, reals, ints, inputs.subspan(r * ni, ni), outputs.subspan(r * no, no));
+    return rows;
+  }
+  Evaluation evaluation(e, reals, ints);
+  for (std::size_t r = 0; r < rows; ++r)
+    evaluation.run(inputs.subspan(r * ni, ni), outputs.subspan(r * no, no));
+  return rows;
+}
+
 void evaluate(const Engine& engine, std::span<const double> inputs, Workspace& workspace,
               std::span<double> outputs, Trace& trace) {
   std::vector<double> values(engine.output_count(), kNaN);
   std::vector<double> previous_outputs;  // what a Function term read during fuzzification
   if (workspace.belongs_to(engine)) {
-    const double* reals = WorkspaceAccess::reals(workspace) + engine.compiled().reals_last_value;
-    previous_outputs.assign(reals, reals + engine.output_count());
+    const CompiledEngine& e = engine.compiled();
+    double* reals = WorkspaceAccess::reals(workspace);
+    previous_outputs.assign(reals + e.reals_last_value, reals + e.reals_last_value + engine.output_count());
+    // The rules of disabled blocks keep degree 0 and "not fired" in the trace.
+    std::fill(reals + e.reals_rule_degree, reals + e.reals_rule_degree + e.rules.size(), 0.0);
+    std::int32_t* ints = WorkspaceAccess::integers(workspace);
+    std::fill(ints + e.ints_rule_fired, ints + e.ints_rule_fired + e.rules.size(), 0);
   }
   evaluate(engine, inputs, workspace, values);
   std::copy_n(values.begin(), std::min(values.size(), outputs.size()), outputs.begin());
