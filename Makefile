@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A thin wrapper over CMake presets (as Neovim's Makefile is over CMake).
 #   make demo   install deps, build, run the paper-labyrinth comparison
 #   make test   install deps, build, run every test through ctest

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/version.hpp @ONLY)
 # Every apps/cmd_*.cpp is a subcommand that registers itself (see command.hpp).
 file(GLOB FUZZYNAV_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Options and value checks that several subcommands share, so that one flag means the same
 // thing, accepts the same values and fails the same way in every command (README, "The
 // `fuzzynav` program"). A value that parses but is out of range is a usage error (exit 2):

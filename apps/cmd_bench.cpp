@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav bench SUITE --out DIR: every world x controller x mu of a benchmark suite, in parallel,
 // one JSON line per run appended to DIR/runs.jsonl, then DIR/summary.json, DIR/summary.md and
 // DIR/report.html (docs/benchmarks.md). The bench itself is experiment::run_bench.

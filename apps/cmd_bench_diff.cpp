@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav bench-diff DIR_A DIR_B --out DIR: two bench (or two sweep) outputs of the same suite
 // compared run by run: per controller x mu the deltas, the runs gained and lost with their end
 // reasons, DIR/diff.json and DIR/report.html with both traces on one map for every world that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav bench-engine: the native engine against fuzzylite 6 on the same random inputs.
 //
 //   fuzzynav bench-engine FILE|DIR... [--json] [--n N] [--seed S]

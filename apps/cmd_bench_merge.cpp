@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav bench-merge DIR... --out DIR: joins the output directories of `fuzzynav bench --shard`
 // (or of separate runs of the same suite) into one, with the summaries and the report of the
 // whole (experiment::merge_benches). Refuses directories made from other suites or inputs, runs

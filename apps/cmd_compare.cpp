@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav compare: the paper's first experiment (Sec. 5, Fig. 7-10): the same scenario with the
 // kinematic and the dynamic controller, side by side. Writes DIR/comparison.json,
 // DIR/report.html and each run's files under DIR/kinematic/ and DIR/dynamic/.

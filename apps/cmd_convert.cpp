@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav convert IN OUT: converts a rulebase between FLL, JSON, .fis and FCL (formats from the
 // extensions). A conversion the output format cannot express exactly is refused, naming what
 // would be lost; the output is written to a temporary file and renamed, so a failed run leaves

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav drive: run the vehicle model from rest, open loop (constant wheel speeds) or closed
 // loop (a controller tracking a constant speed and yaw rate), and write DIR/trace.csv.
 //

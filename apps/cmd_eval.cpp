@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav eval: evaluate a rulebase at given inputs (or at every row of a CSV file), print its
 // outputs, and with --trace show how it got there (a text rule viewer).
 //

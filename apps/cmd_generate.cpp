@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav generate KIND --seed S [settings] -o FILE.json: one seeded benchmark world (maze, barn,
 // room) as a scenario file, with its optimal path length in metadata (docs/benchmarks.md).
 #include <CLI/App.hpp>

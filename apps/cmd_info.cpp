@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav info: what this build is made of (for bug reports and reproducibility notes).
 #include <CLI/App.hpp>
 #include <CLI/Version.hpp>

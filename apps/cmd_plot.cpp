@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav plot: SVG plots of a rulebase.
 //
 //   fuzzynav plot mf RULEBASE [VAR...] -o FILE.svg

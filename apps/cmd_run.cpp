@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav run: one closed-loop run of a scenario (sensors -> fuzzy navigator -> controller ->
 // vehicle), writing DIR/metrics.json, DIR/trace.csv and DIR/scenario.json.
 #include "apps/cmd_run.hpp"

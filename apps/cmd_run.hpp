@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What `fuzzynav run` and `fuzzynav compare` share (and later `bench`): loading a scenario
 // with the command-line overrides, its vehicle and its rulebase (through the rulebase loader
 // seam), and building the world and the navigator's evaluator once.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav sweep SCENARIO (--set POINTERS=LIST | --scale POINTERS=LIST)... --out DIR: a metric's
 // dependence on any parameter of the scenario, the vehicle file or the navigator, over the grid the options
 // span (docs/benchmarks.md, "Sweeps"). The sweep itself is experiment::run_sweep.

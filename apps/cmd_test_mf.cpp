@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav test-mf RULEBASE EXPECTATIONS.json: data-driven tests of a rulebase, single
 // membership functions and whole-engine cases, in the format docs/test-mf.md defines.
 //

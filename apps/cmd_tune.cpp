@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav tune RULEBASE (--data DATA.csv | --suite SUITE.json) ... -o DIR: fit a rulebase's
 // parameters to data or to closed-loop objectives over a benchmark suite (docs/tuning.md).
 // fuzzynav tune RULEBASE --list-parameters: the tunable parameters, NAME VALUE LOWER UPPER.

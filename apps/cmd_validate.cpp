@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav validate FILE... [--strict] [--json]: reads rulebases (.fll, .json, .fis, .fcl) and reports
 // every error and warning, as FILE:LINE:COL: error: MESSAGE with the source line and a caret.
 // Exit status 0 when every file is valid, 1 otherwise; warnings fail only with --strict.

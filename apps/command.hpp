@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Subcommand registry of the `fuzzynav` program.
 //
 // Each subcommand lives in its own apps/cmd_<name>.cpp and registers itself with a static

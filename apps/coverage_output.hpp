@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `fuzzynav validate --coverage`: runs the coverage analysis of fuzzy_engine/coverage.hpp on a
 // loaded rulebase and turns its report into text, JSON and one warning per finding.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav: one program, one subcommand per task (see `fuzzynav --help`).
 #include <CLI/CLI.hpp>
 

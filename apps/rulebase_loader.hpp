@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The rulebase loader lives in the experiment library (experiment/rulebase_loader.hpp), which
 // the runners of bench, sweep and tune share; the commands keep their app:: names for it.
 #pragma once

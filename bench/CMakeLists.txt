@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Each bench/bench_*.cpp is a Google Benchmark program, built to build/bin/bench_*.
 file(GLOB FUZZYNAV_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(source ${FUZZYNAV_BENCH_SOURCES})

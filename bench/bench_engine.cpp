@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Google Benchmark: the native engine against fuzzylite 6 on the paper's navigator
 // (rulebases/rodic_mester.fll: 6 inputs, 13 rules, Gaussian terms, Centroid 100) and on engines
 // of the corpus (tests/corpus/), one evaluation at a time and in batches (evaluate_batch).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The closed loop end to end (sim::run): the paper labyrinth from start to goal with the paper's
 // navigator, per controller, integrator and fuzzy engine. The counter `real_time_factor` is the
 // simulated time divided by the CPU time of the run (docs/performance.md, "Simulation").

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Costs of the world queries the closed loop makes: the four sensor sectors every navigation
 // period (50 ms) and a footprint contact query every physics step (1 ms), on the paper
 // labyrinth, with the robot moving along the corridor's centre line at 1 m/s.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The shared base library: diagnostics and their formatter, reading a text file with a size
 # limit, and the JSON front end (nesting guard before parsing, pointer -> line:col, positioned
 # parse errors). Every module that reads a file depends on it; it depends on no module.

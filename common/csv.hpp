@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reading CSV files (eval --csv, tuning data): through the bounded text reader, so a pipe, a
 // device or a huge file is refused at its limit while reading; rows and cells keep their line
 // and column for diagnostics.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Diagnostics: what every reader reports about a file (rulebases, scenarios, vehicles, suites,
 // expectations, CSV inputs). Shared by every module (fuzzynav::common).
 #pragma once

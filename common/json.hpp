@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The JSON front end every reader shares, without nlohmann-json in this header: the nesting
 // guard that runs before parsing, and the index that maps a JSON pointer to where its value is
 // written (line and column for diagnostics about an already-parsed document). Parsing itself

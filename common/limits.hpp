@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The input limits every reader shares (issue 10; the table is in docs/architecture.md). One
 // place, so a rulebase, a vehicle file, a suite and a test-mf expectations file are refused at
 // the same size and the same JSON depth, with the same message.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Output files: each is written to a temporary name in its own directory and renamed into
 // place, so a failed or interrupted write never leaves a partial file and never clobbers an
 // existing one; and the files of one command are one set: while an OutputSet is open (the

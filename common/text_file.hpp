@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reading a whole text file with a size limit: the one way every reader opens its input.
 #pragma once
 

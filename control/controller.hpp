@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The low-level controllers of Sec. 4: they turn the navigator's `speed` and `yawrate` into
 // commanded wheel speeds. Two implementations, chosen by name: "kinematic" (inverse of eq. 2,
 // slip ignored) and "dynamic" (computed torque eq. 21-22, allocation eq. 23-24, inverse magic

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Integrated (dynamic) control, Sec. 4: computed torque (eq. 21-22) on a reference that cannot
 // wind up, force allocation (eq. 23-24, b/2 lever arm), the inverse magic formula on its
 // monotone branch and the wheel speeds from the slip ratio (eq. 4). docs/control.md.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Online estimate of the tire-floor friction coefficient from what the robot measures (the
 // paper's assumption iv): wheel speeds (encoders), body velocities and their change
 // (localisation). See docs/control.md, "Friction estimator".

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PD gains by pole placement (paper, Appendix): omega = 2*pi*f, kp = omega^2, kd = 2*zeta*omega.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Kinematic control (Sec. 5, "differential steering"): the wheel speeds from the inverse of
 // eq. 2, slip ignored.
 #pragma once

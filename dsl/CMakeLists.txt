@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The rulebase language: X3 grammars (FLL structure, rule language; one per translation unit),
 # the compile pass to fuzzy::EngineModel, JSON and .fis mapping, writers. Internals live in
 # detail/ (not installed); the public API is rulebase.hpp and diagnostic.hpp

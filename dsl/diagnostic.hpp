@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Diagnostics moved to the shared base library (common/diagnostic.hpp, fuzzynav::common) so that
 // every module reports through the same type without depending on dsl. This header keeps the
 // dsl:: names: existing code and tests keep compiling unchanged.

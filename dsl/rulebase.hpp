@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reading and writing rulebases: FLL (fuzzylite's language), JSON, MATLAB/Octave .fis and FCL
 // (IEC 61131-7, as fuzzylite and jFuzzyLogic read it).
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The experiment runner (docs/architecture.md): loading a run's inputs, planning and running the
 # runs of bench, bench-merge, sweep and tune on threads, their records, output directories,
 # summaries and reports.

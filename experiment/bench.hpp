@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `fuzzynav bench` and `fuzzynav bench-merge` as library calls (docs/benchmarks.md): plan a
 // suite's runs (worlds x controllers x mu, a shard of them), run them on threads into an output
 // directory (locked, appended to as runs finish, resumable), merge shards; the commands only

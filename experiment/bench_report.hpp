@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The outputs computed from a bench's records: summary.json, summary.md and report.html
 // (docs/benchmarks.md), and the table printed at the end of a bench.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `fuzzynav bench-diff DIR_A DIR_B --out DIR` as a library call (docs/benchmarks.md, "Comparing
 // two experiments"): two bench (or two sweep) outputs of the same suite (or sweep) compared run
 // by run. Per controller x mu the rates and scores of A and B and their deltas; the runs gained

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // An experiment's output directory: its lock (one writer at a time) and its manifest (bench.json:
 // what the runs were made from, so that --resume, bench-merge and bench-diff can check that runs
 // belong together and make them again for the reports' traces).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The inputs of an experiment's runs beyond the worlds: which rulebase, vehicle, engine and
 // integrator (RunInputs, as a command line or a caller gives them), and those inputs loaded once
 // for a suite (BenchInputs: the vehicle, the compiled navigator, the runs' shared context).

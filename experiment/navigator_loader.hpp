@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What `run`, `compare` and `bench` share: loading the vehicle and the navigator that a scenario
 // or a suite names: the navigator file (nav/navigator.hpp; none: the paper's navigator), its
 // rulebase, the binding of the two, and one evaluator of the chosen engine. Each error is

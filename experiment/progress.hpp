@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Progress of a long experiment on stderr: a bar redrawn in place on a terminal (runs done, share,
 // successes, elapsed time and ETA), a plain line per tenth of the runs otherwise (logs, CI).
 #pragma once

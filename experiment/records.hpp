@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The records of an experiment (runs.jsonl, docs/benchmarks.md): the BARN score of a run, the key
 // that identifies a run (world, controller, floor friction), shards, and the records read back,
 // appended and sorted. What bench, bench-merge, sweep, bench-diff and tune share about runs.jsonl.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The one seam through which every command loads a rulebase file.
 //
 // It reads FLL, JSON and .fis files through dsl/'s own parser (`dsl::load_rulebase`), so every

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The experiment runner: the runs of bench, bench-merge, sweep and tune (docs/benchmarks.md,
 // docs/architecture.md). A run is a world (a scenario with its optimal path) x controller x
 // floor friction, made with a shared context (vehicle, the navigator's prototype evaluator,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What is computed from a set of run records: the rates and scores per controller x mu (and per
 // difficulty and generator), the worst worlds, summary.json and summary.md (docs/benchmarks.md).
 // Deterministic: the same set of records gives the same numbers and bytes (records are sorted

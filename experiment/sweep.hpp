@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `fuzzynav sweep` as a library call (docs/benchmarks.md, "Sweeps"): one scenario, the grid
 // that --set / --scale options span over JSON pointers into the resolved scenario, the vehicle
 // file and the resolved navigator, each point x controller x mu run as `fuzzynav run` runs it,

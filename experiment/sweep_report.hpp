@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The outputs computed from a sweep's records: DIR/summary.csv (one row per record, the point
 // first) and DIR/report.html (each metric against the first option's values, a line per
 // controller, a chart per value of the second option; the dynamic/kinematic trip-time ratio),

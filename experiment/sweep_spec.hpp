@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What `fuzzynav sweep` varies (docs/benchmarks.md, "Sweeps"): `--set POINTERS=LIST` and
 // `--scale POINTERS=LIST` options, their JSON pointers into the scenario, vehicle or navigator
 // file, their value lists, and the grid the options span. Only the syntax lives here; whether a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // An error in what was asked for (a command line's flags), found by the library: e.g. a sweep
 // pointer the scenario lacks, or an output directory that is also an input. The command turns
 // it into its usage error (exit status 2); invalid input files are reported, not thrown.

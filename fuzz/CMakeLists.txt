@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fuzzing (issue 10, docs/reliability.md). One target per reader; each target's source defines
 # LLVMFuzzerTestOneInput and is built in one of two ways:
 #   - FUZZYNAV_FUZZ=ON (the `asan` preset, clang, whose build also holds the sanitized test suite;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the `fuzzynav eval --csv IN.csv` input reader.
 //
 // The reader is not a library function yet: it lives in apps/cmd_eval.cpp's anonymous

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the FCL rulebase reader (dsl::parse_rulebase with Format::Fcl).
 #include "fuzz/rulebase_target.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the FIS rulebase reader (dsl::parse_rulebase with Format::Fis).
 #include "fuzz/rulebase_target.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the FLL rulebase reader (dsl::parse_rulebase with Format::Fll).
 #include "fuzz/rulebase_target.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the JSON rulebase reader (dsl::parse_rulebase with Format::Json).
 #include "fuzz/rulebase_target.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the navigator file reader (nav::parse_navigator, scenarios/navigators/*.json), and
 // what a run does next with an accepted navigator: write it back (which must read again to the
 // same text), bind it to the paper's rulebase, and, when it binds and its map stays small, run a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the rule language on its own (dsl::parse_rule), as the JSON reader uses it for
 // every rule string. A rule that parses must format to text that parses again to the same
 // text (the canonical form is a fixed point), and must run in an engine.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the scenario reader (sim::parse_scenario), then what `fuzzynav run` does with a
 // scenario it accepted: write it back (--dump-scenario, scenario.json), build the world (ray
 // casts, contacts, ground zones) and run the closed loop for a few hundred physics steps.

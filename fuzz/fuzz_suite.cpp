@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the benchmark suite reader (sim::parse_suite, scenarios/suites/*.json), and what
 // `fuzzynav bench` does first with an accepted suite: count its worlds and list their ids.
 // (Worlds are not generated here: a generator may legitimately take longer than the fuzzer's

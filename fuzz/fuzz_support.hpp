@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What every fuzz target shares: the bytes as text, invariant checks that abort (so libFuzzer
 // keeps the input as a crash), and the checks every reader's diagnostics must pass.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: what `fuzzynav sweep` reads from its command line (experiment/sweep_spec.hpp):
 // --set / --scale POINTERS=LIST options, LIST on its own (--mu), and the grid of two options;
 // and one runs.jsonl line as --resume, bench-merge and bench-diff read it. A bad text must be a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the DATA.csv reader of `fuzzynav tune --data` (tune::parse_data) with the paper's
 // rulebase, and what tune does next with an accepted data set: the cost of the rulebase on it
 // (finite, and 0 <= cost; each row a sample).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the history.jsonl / validation.jsonl reader of `fuzzynav tune --resume`
 // (tune::parse_history): every complete line an evaluation numbered in order, or a positioned
 // diagnostic; what it accepts writes back as the same lines.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the vehicle file reader (vehicle::parse_params), then what `fuzzynav drive`
 // does with accepted parameters: write them back and drive a few hundred steps from rest.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The replay driver: the main() a fuzz target gets in the normal builds instead of libFuzzer's.
 // It runs LLVMFuzzerTestOneInput once on every file named on the command line or found in a
 // directory named there (not recursively), so ctest replays the seed corpus and every input a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The body of the rulebase targets (FLL, JSON, .fis, FCL): parse, check the diagnostics, run
 // the compiled engine, and convert to every format and back (what `fuzzynav convert` does).
 #pragma once

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The rulebase model, the compiled fuzzy engine and the bridge to fuzzylite (the reference).
 # fuzzylite is a PRIVATE dependency: no public header includes it (fuzzylite_bridge.hpp only
 # forward-declares fl::Engine).

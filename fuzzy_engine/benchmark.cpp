@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // bench-engine's measurement: N random input vectors (uniform over each input's range) are
 // evaluated by both engines interleaved in batches (a batch natively, the same batch with
 // fuzzylite's process(), the next batch, ...), so both see the same machine load; reported are

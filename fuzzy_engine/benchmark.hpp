@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The native engine against fuzzylite 6 on the same random inputs, in the same run: what
 // `fuzzynav bench-engine` reports (docs/performance.md). Private to the program and the
 // benchmarks (it pulls in fuzzylite through fuzzylite_bridge).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Coverage analysis of a rulebase: where no rule fires strongly, which rules never matter,
 // which ones conflict or repeat each other, which terms no rule uses, and how far the outputs
 // are from a declared mirror symmetry (`fuzzynav validate --coverage`, docs/rulebase.md).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Compiling an EngineModel into the flat arrays of detail::CompiledEngine.
 #include "fuzzy_engine/engine.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The compiled fuzzy engine: an immutable `Engine` built once from an `EngineModel`, a
 // per-thread `Workspace`, and `evaluate`, which allocates nothing and never throws.
 //

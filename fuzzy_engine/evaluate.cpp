@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The hot path: evaluate() on a compiled engine, with fuzzylite 6's semantics step by step
 // (docs/engine.md): clamp the inputs (lock-range), fuzzify the terms the rules read, let each
 // enabled rule block's activation method compute and trigger its rules, aggregate each

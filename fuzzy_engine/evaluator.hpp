@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One interface over the two ways to evaluate a rulebase: the native compiled engine and
 // fuzzylite 6 (the reference), so that the simulation, `eval` and the benchmarks can run on
 // either by name ("native" | "fuzzylite").

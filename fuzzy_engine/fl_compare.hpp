@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // (Public because operators.hpp uses it; the names stay in namespace detail.)
 // fuzzylite 6 compares floating-point values with a tolerance (`fuzzylite::macheps`, 1e-6 by
 // default): two values are "equal" when they are identical, closer than 1e-6, or both NaN.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Function term's programs: the step table (fuzzylite's names, precedences, C spellings)
 // and the evaluator. The operators' and functions' semantics are fuzzylite 6's (its
 // FunctionFactory and fl::Operation, documented in fl/Operation.h): `~` negates, `!` is 0 for a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Function term's expression programs (fuzzy_engine/model.hpp, `Function`): what each step
 // means, its name in fuzzylite's formula language and in C, and their evaluation.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The bridge between the rulebase model and fuzzylite 6 (the reference engine).
 //
 // This header does not include fuzzylite's headers (they are heavy and leak macros); it only

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Interval bounds of membership functions, hedges and norms, for the coverage analysis.
 //
 // Every function here is *sound*: for any x in the given interval the exact value lies inside

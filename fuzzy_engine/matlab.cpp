@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MATLAB/Octave semantics: evalfis of Octave's fuzzy-logic-toolkit 0.4.6, step by step.
 // The algorithm is the one the toolkit's documentation and private/*.m functions describe
 // (fuzzify_input, eval_firing_strength, eval_rules_mamdani/sugeno, aggregate_output_*,

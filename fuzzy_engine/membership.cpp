@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "fuzzy_engine/membership.hpp"
 
 #include <cmath>

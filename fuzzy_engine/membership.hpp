@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Membership degree of a single term, as fuzzylite 6 computes it (the engine, `test-mf` and
 // the plots use this one function). See detail/term_membership.hpp for the conventions.
 #pragma once

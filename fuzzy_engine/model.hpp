@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The rulebase model: what a rulebase file says, with every name resolved to an index.
 //
 // This is the contract between dsl/ (which parses FLL, JSON and .fis text into an EngineModel

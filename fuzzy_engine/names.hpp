@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzylite 6's names for the model's enumerations and term types (as FLL spells them).
 // One table per enumeration, used by the parsers' keyword tables, the writers and messages.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // T-norms, S-norms and hedges with fuzzylite 6's exact semantics (including its 1e-6 tolerance
 // in the case distinctions and its NaN-ignoring min/max). Inline: the engine's hot loop uses
 // them. Formulas: fuzzylite 6 documentation (fl/norm/*, fl/hedge/*), checked value by value

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The navigation layers between the sensors and the rulebase (issue 14, docs/navigation.md):
 # navigator files and the feature catalogue, the occupancy grid with its incremental distance
 # transform, the D* Lite / A* planner, the recovery machine, and the per-run NavigatorState

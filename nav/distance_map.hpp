@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // An incrementally updated Euclidean distance transform of a grid's obstacle cells, bounded at
 // `max_distance` cells: the dynamic brushfire of Lau, Sprunk and Burgard, "Improved updating of
 // Euclidean distance maps and Voronoi diagrams" (IROS 2010). Each cell keeps its nearest

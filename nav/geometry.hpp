@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The navigator's own small geometry: points, poses, the robot's footprint. The navigation layers
 // depend on fuzzy_engine and common only (docs/architecture.md), so they do not use sim's types;
 // sim converts at the boundary (sim/run.cpp). Conventions as everywhere in fuzzynav: world x

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Navigator files: the navigator as data (docs/navigation.md, schema docs/navigator.schema.json).
 //
 // A navigator says what the robot senses (range sectors, an optional scanning range finder), how

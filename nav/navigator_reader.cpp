@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The navigator file reader and writer (nav/navigator.hpp). One list of members per struct
 // (`visit` below) drives both, so that the reader, the writer and the defaults cannot disagree.
 #include <algorithm>

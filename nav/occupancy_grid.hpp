@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The online map: an occupancy grid in log-odds (Thrun, Burgard, Fox, Probabilistic Robotics,
 // 2005, ch. 9; Moravec & Elfes 1985), built while driving from range readings taken at the pose
 // the navigator is given (so localisation noise blurs it, as it would a real robot's map).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The global planner on the occupancy grid, under the freespace assumption (unknown cells are
 // free): D* Lite (Koenig & Likhachev, "D* Lite", AAAI 2002, the optimised version of their
 // Fig. 4), which searches from the goal towards the robot and repairs only the part of its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A navigator at work: the per-run, mutable part (MuJoCo's model/data split: nav::Navigator is
 // the const model every run shares, NavigatorState the data one run owns).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The self-contained HTML report: one file, inline CSS and inline SVG figures, no script and no
 // external reference, so it opens offline in any browser. Figures are SVG documents made by
 // report/map.* or the plotting library; the report only arranges them with headings, text and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A top-down map of a scenario's world with traces (paper Fig. 7 and 9): walls, obstacles,
 // ground zones, the start pose, the target and its goal disc, and any number of traces (e.g.
 // the left and right wheel traces of each controller), as one SVG document.

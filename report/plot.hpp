@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Plots as standalone SVG: line charts with several series, and colour maps with contour lines
 // (a control surface, like MATLAB's gensurf). Built on report/svg.hpp; no other dependency.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A small SVG writer: the building block of every plot and of the HTML report.
 //
 // Everything it writes is a valid standalone SVG 1.1 document: text and attribute values are

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 fuzzynav_add_module(sim
   SOURCES scenario.cpp world.cpp sensors.cpp run.cpp run_output.cpp
           grid_path.cpp generate_world.cpp generate_maze.cpp generate_barn.cpp generate_room.cpp suite.cpp

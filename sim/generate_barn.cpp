@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The BARN-style generator, after Perille, Truong, Xiao and Stone, "Benchmarking Metric Ground
 // Navigation" (IEEE SSRR 2020): an obstacle field of rows x cols square cells, each filled at
 // random with probability `fill`, then smoothed by a cellular automaton for `smooth` iterations

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The maze generator: a rows x cols grid of square cells `corridor_width` wide, carved into a
 // perfect maze (exactly one route between any two cells) by a randomised depth-first search (the
 // "recursive backtracker", run with an explicit stack), then "braided": each dead end is opened

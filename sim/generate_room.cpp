@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The room generator: a width x height room with `count` obstacles, each a box (random sides in
 // [min_size, max_size], random orientation) or, with probability `cylinder_fraction`, a cylinder
 // (random diameter in the same range), placed uniformly inside the room (its bounding circle within

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Seeded generators of benchmark worlds (docs/benchmarks.md): corridor mazes, BARN-style
 // cellular-automaton obstacle fields (Perille et al. 2020, "Benchmarking Metric Ground
 // Navigation") and rooms with boxes and cylinders. Each world is a complete scenario that loads

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Plane geometry shared by the world, the sensors and the reports: world frame x east, y north,
 // angles counter-clockwise from +x (REP-103: x forward, y left, z up on the robot).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "sim/grid_path.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Shortest paths through a scenario's world on a grid: the clearance field (distance from each
 // cell centre to the nearest wall or obstacle), reachability by flood fill and the shortest path
 // of a disc of a given radius (A* on the grid inflated by that radius, then shortened by line of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Output files (common/output.hpp): written to a temporary and renamed into place, and the files
 // of one command committed or abandoned as one set. The names stay available as sim::.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A small seeded random generator with a fixed algorithm, so that the same seed gives the same
 // noise on every platform and standard library (std::normal_distribution is implementation-
 // defined). xoshiro256** (Blackman & Vigna, "Scrambled linear pseudorandom number generators",

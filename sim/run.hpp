@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The closed loop of the paper (Sec. 3-5): range sensors -> navigator adapter -> fuzzy
 // navigator -> controller -> vehicle, in a world with walls, obstacles and ground zones; the
 // run's metrics and its trace. docs/scenario-format.md ("Runs") describes what a run does and

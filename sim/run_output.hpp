@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What a run writes: metrics.json, trace.csv and the resolved scenario (every file atomically,
 // through sim/output.hpp), and the metric list that tables and JSON share.
 #pragma once

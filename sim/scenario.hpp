@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A scenario: the world (walls, obstacles, ground zones), the robot's start and target, the
 // files of the vehicle and the rulebase, the controller, the sensors, noise, timing and the
 // end conditions of a closed-loop run. Format: docs/scenario-format.md, schema:

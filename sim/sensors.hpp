@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The range sensors: the robot's four sectors of the paper (Sec. 3, Fig. 4: front, back, right,
 // left), and the sensors a navigator declares (nav/navigator.hpp), simulated against the world:
 // any number of sectors and an optional planar scanning range finder.

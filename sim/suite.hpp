@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Benchmark suites (scenarios/suites/*.json, docs/benchmarks.md, schema docs/suite.schema.json):
 // groups of generated worlds (a generator, its settings, a list of seeds) and scenario files,
 // each group with a difficulty label, plus the defaults of `fuzzynav bench` (rulebase, vehicle,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The world of a run: the walls and obstacles as segments and circles under an R-tree, and the
 // ground zones. Answers the three questions the closed loop asks: what does a ray hit (range
 // sensors), where does the robot's footprint touch the world (the vehicle's impact model), and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 add_subdirectory(common)
 add_subdirectory(fuzzy_engine)
 add_subdirectory(dsl)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Counting heap allocations in a test: this header REPLACES the global operator new and delete
 // (every form: plain, array, nothrow, sized, and the C++17 aligned ones), so include it in exactly
 // one source file of a test executable of its own (the replacement would disturb other tests).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Tuning (`fuzzynav tune`, docs/tuning.md): the parameter space of a rulebase (constraints,
 # mirror ties), the data and suite objectives, the pagmo2 and NLopt drivers, the resumable
 # history, the outputs and report. pagmo (Boost.Serialization, TBB, Eigen) and NLopt are PRIVATE:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The data objective of `fuzzynav tune --data DATA.csv` (docs/tuning.md): a CSV file whose
 // header names the rulebase's inputs and some of its outputs (the targets), one sample per row,
 // and the cost of a candidate rulebase on it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // history.jsonl and validation.jsonl of a tuning run (docs/tuning.md, schema
 // docs/tune-history.schema.json): one JSON object per line, one line per objective evaluation
 // (validation.jsonl: per validation check), appended as the search goes, each line one write(2)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The NLopt drivers: BOBYQA (Powell's derivative-free bound-constrained quadratic model) and
 // Nelder-Mead, both deterministic, on the unit box.
 #include <nlopt.hpp>

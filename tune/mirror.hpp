@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Mirror ties (`fuzzynav tune --mirror`): the mirror map of a rulebase (properties.mirror,
 // docs/rulebase-json.md) extended from variables to parameters. A term's image is the term of
 // the image variable with the mirrored membership function (as coverage's symmetry check

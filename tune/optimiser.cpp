@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The pagmo2 drivers (the only translation unit that includes pagmo's headers).
 #include "tune/optimiser.hpp"
 

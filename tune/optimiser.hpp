@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The optimisers of `fuzzynav tune --method NAME` (docs/tuning.md), from libraries:
 //   pagmo2 (libpagmo-dev): cmaes (default with one objective), xnes, pso (pagmo's generational
 //   pso_gen, which evaluates a whole swarm in one batch), sade, and nsga2 (default with two or

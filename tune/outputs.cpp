@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // tuned.EXT, tune.json and pareto.jsonl (schemas: docs/tune.schema.json, docs/tune-pareto.schema.json).
 #include <nlohmann/json.hpp>
 

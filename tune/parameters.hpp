@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The tunable parameters of a rulebase (`fuzzynav tune --list-parameters`, docs/tuning.md) and
 // the search space over them: which ones are free (--free / --fix globs), their bounds
 // (--bounds), the constraints every candidate keeps, and the mirror ties (--mirror).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A fixed set of worker threads for the objectives' parallel loops (--jobs). `for_each(count,
 // work)` calls work(i, worker) for every i in [0, count) on the workers and the calling thread
 // and returns when all are done; indices are handed out in increasing order. Results must be

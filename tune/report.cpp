@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // report.html of a tuning run: the facts, convergence, the membership functions before and
 // after, the parameter table, the Pareto front, validation and coverage.
 #include <algorithm>

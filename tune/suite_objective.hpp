@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The suite objective of `fuzzynav tune --suite SUITE.json` (docs/tuning.md): each candidate
 // rulebase is benchmarked over the suite's runs exactly as `fuzzynav bench` runs them (the same
 // worlds, scenarios, controllers, friction values, engine, integrator and navigator: the

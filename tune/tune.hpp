@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `fuzzynav tune` as a library call (docs/tuning.md): fit a rulebase's parameters to data
 // (--data) or to closed-loop benchmark objectives over a suite (--suite), one objective (a
 // single-objective optimiser, default CMA-ES) or several (NSGA-II, a Pareto front), with the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The plant's equations of motion with fixed-size Eigen types (Drake style: a pure function of
 // parameters, state, input and ground). Eq. 2-20 in the body frame; see docs/model.md.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Impacts of the robot body with an obstacle (eq. 15-17, made physically consistent: see
 // docs/model.md). The world finds the contact; this applies the impulse response.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The RobuLab-10 plant (eq. 2-20). Every equation is listed with its number in docs/model.md.
 #include <algorithm>
 #include <cmath>

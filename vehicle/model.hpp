@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The RobuLab-10 plant: state, input, ground, and the fixed-step integrator (Sec. 2, eq. 1-20).
 // Conventions (REP-103): world X, Y on the floor, Z up; body x forward, y left; yaw
 // counter-clockwise positive. Index 0 is the right wheel (paper's wheel 1), 1 the left

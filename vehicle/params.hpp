@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Vehicle parameters: the paper's Table A1 (RobuLab-10) plus what the model needs that the
 // table leaves out (load split, wheel inertia, servo, footprint, impacts). SI units inside the
 // program; the vehicle file states each value with its unit (vehicle/params_json.hpp).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The vehicle file (scenarios/vehicles/*.json): every value as {"value": X, "unit": "U"}.
 // Unknown keys, missing values, wrong units and physically impossible values are reported
 // at FILE:LINE:COL with their JSON path (see docs/model.md, "Vehicle file").

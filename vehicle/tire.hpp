@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tire kinematics and the magic formula (eq. 4, 5, 7, 19), shared by the plant and by the
 // dynamic controller's inverse tire model. Units: see docs/model.md ("Tire coefficients").
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Parsing JSON with nlohmann-json behind the shared guard (internal: included by the readers'
 // .cpp files only, never by an installed header). Every reader parses through parse_json, so
 // every one refuses the same nesting depth before nlohmann recurses, and reports syntax errors

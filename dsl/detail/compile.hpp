@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The compile pass: a Spec (what the file says, with positions) -> a fuzzy::EngineModel.
 // Resolves names, checks every value, and reports all errors and warnings it finds.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Parser configuration of the X3 grammars: iterator, skippers and contexts, shared by each
 // grammar's definition (instantiated in its own .cpp) and the code that calls it.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "dsl/detail/error_handler.hpp"
 
 #include "dsl/diagnostic.hpp"

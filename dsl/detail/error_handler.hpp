@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The error handler shared by the X3 grammars (FLL structure, rule language): it tags AST
 // nodes with their source positions (x3::annotate_on_success calls `tag`) and records syntax
 // errors as "expected WHAT, found 'TOKEN'" at the offending byte offset.

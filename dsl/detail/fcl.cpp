@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Instantiates the FCL grammar (the only translation unit that compiles it).
 #include "dsl/detail/config.hpp"
 #include "dsl/detail/fcl_def.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The FCL grammar (declaration; defined in fcl_def.hpp, instantiated in fcl.cpp).
 #pragma once
 

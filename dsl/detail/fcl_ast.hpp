@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The FCL (IEC 61131-7) syntax tree: a file is a sequence of statements `KEYWORD rest [;]`
 // (`FUNCTION_BLOCK tipper`, `TERM poor := (0, 1) (4, 0)`, `METHOD : COG`, `RULE 1 : IF ...`)
 // and fuzzynav directives (`//@resolution: 200`). Values stay text here, tagged with their

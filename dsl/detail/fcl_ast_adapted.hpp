@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fusion adaptation of the FCL syntax tree.
 #pragma once
 

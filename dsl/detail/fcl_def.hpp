@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The FCL grammar: IEC 61131-7's statement structure, as fuzzylite's FclImporter and
 // jFuzzyLogic read it. Keywords are matched by the reader (case-insensitively); this grammar
 // splits the file into statements and skips comments: `// ...`, `# ...` and `% ...` to the end

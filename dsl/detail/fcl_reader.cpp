@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // FCL text -> syntax tree (fcl.cpp's grammar) -> Spec -> the shared compile pass, so an FCL
 // model gets the same checks and warnings as FLL, JSON and .fis (docs/rulebase-fcl.md).
 //

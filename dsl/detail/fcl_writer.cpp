@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // FCL writer: the layout of fuzzylite 6's FclExporter (IEC 61131-7 blocks, fuzzylite's term
 // names, point lists for Discrete terms, numbers for Constant terms), so that fuzzylite's
 // FclImporter reads the file into the same engine; numbers keep every digit they need, rules

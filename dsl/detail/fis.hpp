@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The .fis grammar (declaration; defined in fis_def.hpp, instantiated in fis.cpp).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The syntax tree of a MATLAB/Octave .fis file: INI-like sections ([System], [Input1],
 // [Output1], [Rules]) of `Key=value` lines, and rule lines of membership-function indices.
 #pragma once

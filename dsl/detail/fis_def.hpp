@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The .fis grammar, as MATLAB writes the format and Octave's fuzzy-logic-toolkit (readfis.m,
 // version 0.4.6) reads it: `[Section]` headers, `Key=value` lines whose value is a quoted
 // string, an array `[1 2 3]`, a membership function `'name':'type',[params]` or a bare number,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // How .fis names map onto the model's (fuzzylite's) names: membership functions with their
 // parameter order, and the And/Or/Imp/Agg/Defuzz methods of MATLAB and of Octave's
 // fuzzy-logic-toolkit 0.4.6. Shared by the .fis reader and writer; docs/rulebase-fis.md has the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // .fis text -> syntax tree (fis.cpp's grammar) -> Spec -> the shared compile pass, so a .fis
 // model gets the same checks and warnings as FLL and JSON. The membership functions and
 // methods map onto fuzzylite's names (docs/rulebase-fis.md); the model keeps MATLAB/Octave

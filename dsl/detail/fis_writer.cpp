@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // .fis writer: [System], [InputN], [OutputN], [Rules] in the order MATLAB's writefis and
 // Octave's readfis use. What a .fis file cannot express is refused (a term type without a
 // membership function, a rule that mixes `and` and `or`, several rule blocks, ...); settings

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The FLL structure grammar (declaration; defined in fll_def.hpp, instantiated in fll.cpp).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The FLL syntax tree: one statement per line, as fuzzylite's FllImporter reads the language
 // (`key: value` lines grouped into sections by `Engine:`, `InputVariable:`, `OutputVariable:`,
 // `RuleBlock:`). Values stay text here; the compile pass (fll_reader.cpp, spec.cpp) interprets

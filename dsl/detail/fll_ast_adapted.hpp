@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fusion adaptation of the FLL syntax tree (leaf nodes are filled by semantic actions).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The FLL structure grammar: a file is a list of lines, each a section header, a `key: value`
 // property, a fuzzynav directive, or nothing (blank or comment). Keywords are case-sensitive,
 // as in fuzzylite. Values are split into tokens; their meaning is the compile pass's business.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // FLL text -> syntax tree (fll.cpp's grammar) -> Spec. Section structure, keys and value
 // counts are checked here, with fuzzylite 6's FllImporter as the reference for what each key
 // means; names and values are checked by the compile pass.

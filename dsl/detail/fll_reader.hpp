@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reads FLL text into a Spec (syntax errors and section/key errors go to `diagnostics`).
 #pragma once
 

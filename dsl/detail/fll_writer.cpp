@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // FLL writer: the layout of fuzzylite 6's FllExporter (same keys, order and indentation), but
 // numbers with every digit they need to read back exactly (the exporter rounds to 3 decimals).
 #include <nlohmann/json.hpp>

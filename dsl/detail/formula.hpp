@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The formula grammar of the Function term (declaration; defined in formula_def.hpp,
 // instantiated in formula.cpp).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The syntax tree of a Function term's formula (fuzzylite's formula language): operands,
 // prefix operators (`~`, `!`), binary operators by precedence level, function calls.
 #pragma once

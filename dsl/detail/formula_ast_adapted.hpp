@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fusion adaptation of the formula syntax tree.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Parses a Function term's formula with the formula grammar and resolves its names against
 // the variables declared so far (fuzzylite loads a formula where it reads it), into the
 // model's postfix program. Positions are byte offsets into the formula text.

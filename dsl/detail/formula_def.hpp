@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzylite 6's formula language (the Function term), as its Function::toPostfix reads it,
 // written as a grammar with the same precedence and associativity:
 //

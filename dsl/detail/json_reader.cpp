@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // JSON rulebase -> Spec. The shared JSON front end (common/detail/json.hpp) refuses deep nesting
 // and parses (syntax errors and 1e400 at their line and column); its index of the same text maps
 // every JSON pointer to the offset of its value, so that type and key errors, and errors inside

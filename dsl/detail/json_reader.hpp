@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reads a JSON rulebase into a Spec (docs/rulebase-json.md): JSON syntax errors at their line
 // and column, then type and key errors at their JSON path (and line and column).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // JSON writer (docs/rulebase-json.md): every field of the model, numbers in the shortest form
 // that reads back exactly, arrays of numbers on one line.
 #include <cmath>

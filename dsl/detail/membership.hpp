@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Membership degrees of the term shapes, for the rulebase checks only (a term that lies outside
 // its variable's range). The engine has its own, exact and fast, evaluator; these follow the
 // same definitions (fuzzylite 6's documentation of each term class).

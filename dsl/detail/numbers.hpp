@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Numbers as FLL writes them: fuzzylite's syntax on input, exact round trips on output.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The rule-language grammar (declaration; defined in rule_def.hpp, instantiated in rule.cpp).
 // It serves FLL `rule:` lines and the rule strings of JSON rulebases.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The syntax tree of one rule: `if <antecedent> then <consequent> [with <weight>]`.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Parses one rule with the rule-language grammar and resolves its names against the variables
 // declared so far. Positions are byte offsets into the rule text.
 #pragma once

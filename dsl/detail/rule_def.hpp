@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The rule language, with fuzzylite 6's keywords, precedence and associativity (checked by
 // experiment against libfuzzylite: `and` binds tighter than `or`, both left-associative;
 // parentheses need no spaces around them; keywords are lower case).

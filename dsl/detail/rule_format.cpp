@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Canonical rule text from a rule's structure, and the writers' choice of rule text.
 #include <memory>
 #include <vector>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A source text with a line index, and the list of diagnostics reported against it.
 #pragma once
 

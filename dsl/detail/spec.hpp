@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What a rulebase file says, before names are resolved: every value as written, with where it
 // was written. The FLL and JSON readers produce a Spec; one compile pass (compile.cpp) turns it
 // into a fuzzy::EngineModel, so both formats get the same checks and the same messages.

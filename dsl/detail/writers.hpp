@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The rulebase writers (and the .fis reader, which builds a model directly: a .fis file has
 // no rule text to compile).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The JSON object of a run record (not installed: nlohmann stays out of the public headers).
 // run_record_line writes it; the sweep's records put their own fields first.
 #pragma once

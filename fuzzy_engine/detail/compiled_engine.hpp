@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The compiled form of an EngineModel (private to fuzzy_engine/): flat arrays of plain structs
 // referring to each other by index, plus the layout of a Workspace's scratch arrays.
 #pragma once

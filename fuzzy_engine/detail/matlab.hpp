@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MATLAB/Octave semantics (EngineModel::semantics == Semantics::Matlab: a model read from a
 // .fis file): what `evalfis` of Octave's fuzzy-logic-toolkit 0.4.6 computes. docs/engine.md
 // lists the rules and the toolkit's quirks this reproduces. Private to fuzzy_engine/.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Membership functions of the term types, one overload per value struct, with fuzzylite 6's
 // semantics: a NaN input gives NaN (Constant and Linear excepted: they ignore x), case
 // distinctions use fuzzylite's 1e-6 tolerance (fl_compare.hpp), and `height` scales the

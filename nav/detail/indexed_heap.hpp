@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A binary min-heap over the cells of a grid, each cell in it at most once, with its key
 // changed in place (decrease or increase) and removal: the open lists of the distance map and
 // of D* Lite. Sized once for the number of cells: nothing allocates after construction.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The one number formatter of report/: every number an SVG document, a plot, a map or an HTML
 // table writes is converted here (std::to_chars: no locale, no buffer truncation). The public
 // functions (svg_number, format_tick, format_number, the map's coordinates) differ only in what

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the three generators share inside sim/ (not installed): their settings as looked up by
 // name, the candidate world each draws, and millimetre rounding.
 #pragma once

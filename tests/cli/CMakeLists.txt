@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Tests that run the fuzzynav program itself, as a user or a script would: one test_<command>.cpp
 # per subcommand (globbed, so adding a command's tests touches no shared file).
 file(GLOB FUZZYNAV_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Runs the fuzzynav program as a user would and captures what it does.
 #pragma once
 

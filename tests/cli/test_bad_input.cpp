@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The bad-input battery (issue 10): every fuzzynav subcommand on missing, unreadable, empty,
 // binary, truncated, huge and malformed files, on wrong flags and on out-of-range values.
 // Each run must end by itself with exit status 1 (2 for a usage error), no signal, one clear

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav bench and bench-merge, run as a user runs them, on a three-world suite: the outputs,
 // determinism across --jobs, shards merged = one full run, --resume after a kill, and the
 // refusals.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav bench-diff, run as a user runs it: the paper's rulebase against a variant with one
 // rule added (issue 18's story: what the suite's success rate hides), diff.json's fields, the
 // report's maps, and the refusals of directories that are not comparable.

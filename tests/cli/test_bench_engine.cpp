@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav bench-engine: its report's fields and the agreement it measures (its timings are
 // reported, not tested: speed targets live in the command's output and docs/performance.md).
 #include <catch2/catch.hpp>

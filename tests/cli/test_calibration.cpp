@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper's headline as a tested calibration (issue 18, docs/results.md "Calibration"):
 // scenarios/vehicles/robulab10_calibrated.json differs from robulab10.json in tire B values only,
 // and with it the labyrinth gives the paper's dynamic / kinematic trip-time ratio.

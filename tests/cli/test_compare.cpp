@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav compare: the side-by-side table, comparison.json, the self-contained report, and
 // that report rendered by headless Chromium (scripts/install-deps installs it).
 #include <catch2/catch.hpp>

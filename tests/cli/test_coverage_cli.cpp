@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav validate --coverage, run as a user runs it, on the shipped rulebases.
 #include <catch2/catch.hpp>
 

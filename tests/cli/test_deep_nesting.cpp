@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Every command that reads JSON, fed 100 000 levels of nesting (issue 10 follow-up): each must
 // refuse the file with exit status 1, naming it and the depth limit, without a signal, quickly
 // and in bounded memory. Before the shared reader (common/detail/json.hpp), `drive --vehicle`

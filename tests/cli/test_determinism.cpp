@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Determinism (issue 10): the same inputs and seeds give byte-identical trace.csv, scenario.json
 // and metrics.json (the wall-clock fields aside) from separate processes, and a different seed
 // gives a different trace (so the comparison can fail).

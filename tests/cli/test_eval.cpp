@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav eval: outputs as text, JSON and CSV; the trace; errors naming the input.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>

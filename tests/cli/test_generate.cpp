@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav generate, run as a user runs it.
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav plot mf / plot surface, run as a user runs it: well-formed SVG with axes, ticks,
 // labels and legends, errors with did-you-mean, no partial files, and (when Chromium is
 // installed) the plots open in a browser.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav plot scenario: a hand-made scenario drawn before it is run (issue 18): its walls,
 // obstacles, start, target, sectors and optimal path; a scenario without a route is drawn with a
 // warning; a bad file is refused with its position.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The reliability battery, second round (issue 19): the defects a hostile test found, one
 // TEST_CASE per class of defect, each checking the mechanism in every command it applies to
 // (docs/reliability.md lists the classes). The first round is test_bad_input.cpp.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // rulebases/rodic_mester.json must stay the JSON twin of rulebases/rodic_mester.fll: the same
 // model apart from its `properties` (the mirror map), and the same outputs everywhere. When the
 // FLL changes (e.g. closed-loop tuning of an MF), regenerate the twin as docs/rulebase.md says:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav run: the files it writes, --dump-scenario, overrides, determinism and bad input.
 #include <catch2/catch.hpp>
 

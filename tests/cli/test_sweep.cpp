@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav sweep, run as a user runs it: the example (both tire stiffnesses scaled on the
 // paper's labyrinth), records that equal `fuzzynav run` with the same settings (navigator:
 // pointers as an edited navigator file), --resume after a kill, options in the order given, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav test-mf, run as a user runs it: the shipped expectations in ctest, and the failures
 // and file errors it must report.
 #include <catch2/catch.hpp>

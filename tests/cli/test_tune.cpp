@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav tune, run as a user runs it: --list-parameters, a suite tuning whose tuned rulebase
 // bench measures as tune did, a data tuning, and the bad specs (usage errors exit 2, input
 // errors exit 1 with FILE:LINE:COL where there is a position).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // common::parse_csv / read_csv_file: the CSV dialect of eval --csv and tuning data.
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The shared JSON front end: the nesting guard, pointer -> offset/line:col, positioned errors.
 #include <catch2/catch.hpp>
 

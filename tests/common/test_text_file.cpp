@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // common::read_text_file: the one way every reader opens its input.
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Closed-loop tests of the controllers on the plant model, at the control period the
 // simulation uses (control::kControlPeriod, every 5th physics step of 1 ms).
 #include <catch2/catch.hpp>

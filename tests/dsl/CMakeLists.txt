@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 fuzzynav_add_test(dsl
   SOURCES
     model_compare.cpp

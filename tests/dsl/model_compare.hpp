@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Structural comparison of two rulebase models, for round-trip tests: every name, number
 // (exactly; NaN equals NaN), setting and rule, in order.
 #pragma once

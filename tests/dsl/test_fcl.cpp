@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // FCL (IEC 61131-7): the reader against fuzzylite's FclImporter and FclExporter, the writer
 // (FLL -> FCL -> FLL keeps the model; fuzzylite's FclImporter reads what we write into an
 // engine with the same outputs), and jFuzzyLogic's dialect.

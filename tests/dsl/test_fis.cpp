@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MATLAB/Octave .fis files: import (structure, membership functions against Octave's evalmf),
 // round trips, the writer's refusals, and the golden evalfis outputs of Octave's
 // fuzzy-logic-toolkit 0.4.6 (tests/dsl/data/fis/, generated once by generate.sh).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One case per element of the FLL language (fuzzylite 6's FllExporter output and what its
 // FllImporter reads), checked on the model it produces.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Differential tests against fuzzylite 6 (the installed libfuzzylite): for every valid FLL file,
 // our parser and fuzzylite's FllImporter read the same structure, compared through fuzzylite's
 // own API (names, ranges, term classes and parameters, settings, rule texts and programs); our

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Golden diagnostics: each tests/dsl/data/errors/NAME.fll is read and its diagnostics, printed
 // as `fuzzynav validate` prints them, must equal NAME.expect byte for byte. Each file shows one
 // defect (or one warning) of the list; a few show that errors do not cascade.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Bad input never crashes a reader: every valid test file, truncated at many places and with
 // random bytes changed (a fixed seed), in each format, gives a model or errors, never an
 // exception, and never a model next to an error. (Run under the asan preset for memory errors.)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Writers: FLL -> model -> FLL / JSON -> model is lossless for every rulebase in rulebases/ and
 // every valid test file, and conversions the target cannot express are refused.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One case per element of the rule language: propositions, hedges, `any`, and/or with
 // fuzzylite's precedence and associativity, parentheses, consequents, weights; and parse_rule /
 // format_rule on their own.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The public API around the readers: formats, files that cannot be read, limits.
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The bench as a library: a suite planned once and run in memory (what tune does with each
 // candidate) gives the records `bench` writes; the output directory's lock.
 #include <catch2/catch.hpp>

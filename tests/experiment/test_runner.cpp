@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The experiment runner: the BARN score, shards, the runs.jsonl records (append, read back, cut-off
 // last line), the summaries, and runs that give the same metrics whatever the thread count.
 #include <catch2/catch.hpp>

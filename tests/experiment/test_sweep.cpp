@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The sweep: LIST syntax, --set/--scale options and their errors, the grid, pointer resolution
 // into the scenario, the vehicle file and the navigator (and its usage errors, before anything
 // runs), the rulebase that follows an edited navigator, and runs that give the same records on

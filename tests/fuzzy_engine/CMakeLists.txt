@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 fuzzynav_add_test(fuzzy_engine
   SOURCES test_names.cpp test_function.cpp test_terms.cpp test_operators.cpp test_engine.cpp test_matlab.cpp random_model.cpp
           test_terms_vs_fuzzylite.cpp test_engine_vs_fuzzylite.cpp test_interval.cpp test_coverage.cpp test_variables.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Random rulebase models and inputs for the differential tests against fuzzylite.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // evaluate_batch (and Evaluator::evaluate_rows, which `eval --csv` uses) against one
 // evaluate() call per row: the same outputs to the last bit, lock-previous state carried from
 // row to row, short output buffers, a foreign workspace.

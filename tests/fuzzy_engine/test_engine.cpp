@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The compiled engine on small hand-made models whose results are computed by hand:
 // defuzzifiers, weighted (Takagi-Sugeno) outputs, defaults, lock-previous, lock-range,
 // consequent hedges, activation methods, compile errors, threads and the trace.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Differential tests: the native engine against fuzzylite 6 on every rulebase in rulebases/
 // and on randomly generated engines.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Function term's programs: each operator and function against fuzzylite's (fl::Function
 // evaluating the same formula), the stack limit, malformed programs, and a Function term
 // in an engine that reads inputs and outputs.

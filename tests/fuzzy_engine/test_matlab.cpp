@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Semantics::Matlab (a .fis model): evalfis of Octave's fuzzy-logic-toolkit 0.4.6, on small
 // models computed by hand from the toolkit's documented algorithm (101 points including the
 // range's ends, trapezoidal integration, exact comparisons, its quirks).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The identities every T-norm, S-norm and hedge satisfies, and fuzzylite's documented
 // special cases (its 1e-6 tolerance, its NaN-ignoring min and max).
 #include <catch2/catch.hpp>

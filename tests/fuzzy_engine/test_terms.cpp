@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Every term type at its characteristic points (peaks, shoulders, inflections, outside the
 // range, NaN and infinite input). Expected values come from the textbook definitions,
 // computed here independently of the engine's code.

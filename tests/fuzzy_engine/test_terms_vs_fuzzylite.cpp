@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Every term type against fuzzylite's own membership functions, at random parameters and at
 // the points where the branches of the definitions meet.
 #include <catch2/catch.hpp>

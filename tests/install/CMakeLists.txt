@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs the project into a temporary prefix, then configures, builds and runs a tiny
 # consumer project that uses find_package(fuzzynav) and links fuzzynav::fuzzynav, and the
 # examples/ of docs/library.md (find_package(fuzzynav COMPONENTS ...), run on installed data).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The feature catalogue at work: what NavigatorState::step computes from an observation, the
 // clamping to the rulebase's ranges, and the paper's arithmetic (the course as the adapter of
 // issue 8 computed it).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Navigator files (nav/navigator.hpp): the shipped navigators read, the paper's equals the built-in
 // default, the writer's output reads back to the same navigator, and every defect is reported at
 // its position: golden diagnostics, tests/nav/data/errors/NAME.json -> NAME.expect (regenerate

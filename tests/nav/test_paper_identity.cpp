@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper's navigator, now a navigator file (scenarios/navigators/paper.json), gives the
 // metrics it gave before navigator files existed, bit for bit, on every shipped scenario with
 // both controllers and on every run of the shipped suites: tests/nav/data/paper_golden.txt holds

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A small well-formedness check for the SVG and HTML this project writes: every element closed
 // in order (HTML void elements aside), attributes quoted, every '&' an entity. Returns an
 // empty string when well formed, else what is wrong and where.

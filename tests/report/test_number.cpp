@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // report/detail/number.hpp: the one number formatter behind svg_number, format_tick,
 // format_number and the maps. Its text must be printf's in the "C" locale (the formatters used
 // snprintf before, and the reports must stay byte-identical), so printf is the oracle here.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A tiny XML well-formedness checker for tests of the SVG writers: tags nest and match,
 // attributes are quoted and unique per element, text and attribute values hold no raw '<' and
 // only the five predefined or numeric entity references, and there is exactly one root element.

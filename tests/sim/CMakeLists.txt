@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 fuzzynav_add_test(sim
   SOURCES test_output.cpp test_scenario.cpp test_world.cpp test_sensors.cpp
           test_random.cpp test_shipped_scenarios.cpp test_run.cpp test_shipped_runs.cpp run_fixture.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Loads a scenario with its vehicle and its FLL rulebase for the closed-loop tests, the way the
 // commands do (apps/cmd_run.cpp) but without the apps layer: the rulebase through fuzzylite's
 // importer and the bridge (fuzzy_engine/fuzzylite_bridge.hpp).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The benchmark generators: valid, solvable, deterministic worlds, and the structure each
 // generator promises (a perfect maze is a spanning tree, rooms keep the start and target clear).
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The grid planner behind the generators' solvability check and optimal path length, against
 // path lengths computed by hand.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The closed loop (sim/run.hpp): impacts, determinism, divergence, metrics against hand-computed
 // values, ground zones, end conditions, and the pieces that connect the modules.
 #include <catch2/catch.hpp>

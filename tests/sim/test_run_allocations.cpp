@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The step loop allocates nothing: this executable replaces the global operator new and counts
 // the allocations made inside Simulation::run() (its own executable, so the replacement
 // disturbs no other test).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Every shipped scenario reaches its goal with the dynamic controller: real closed-loop runs,
 // one test case per scenario so that ctest runs them in parallel.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Every scenario shipped in scenarios/ loads, starts the robot free of any wall and obstacle,
 // and puts the start and the target inside the walls.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The suite reader: what a suite holds, every error at its JSON path, line and column, and the
 // expansion into worlds (the same whatever the thread count); the shipped suites.
 #include <catch2/catch.hpp>

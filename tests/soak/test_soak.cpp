@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The soak test (issue 10, numerical safety): many closed-loop runs over randomised worlds,
 // asserting that none diverges, that the robot never sinks into a wall beyond the documented
 // tolerance and that speeds stay bounded.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 fuzzynav_add_test(tune
   SOURCES common.cpp test_parameters.cpp test_data.cpp test_optimiser.cpp test_tune.cpp
           ${PROJECT_SOURCE_DIR}/tests/fuzzy_engine/random_model.cpp

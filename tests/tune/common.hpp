@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Shared helpers of the tune tests: the shipped rulebases, scratch directories, data sets made
 // by a rulebase.
 #pragma once

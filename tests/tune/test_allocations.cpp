@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The data objective allocates nothing per row: the allocations of one evaluation (engines'
 // workspaces, per-chunk sums) do not grow with the number of rows. Its own executable: it
 // replaces the global operator new to count allocations.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The data objective: DATA.csv read against a rulebase (golden diagnostics), the normalised RMSE
 // with its NaN rules, the same bits at any thread count, and history.jsonl's reader.
 // To regenerate the golden files after an intended change of wording:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The optimiser drivers on small known problems: every method improves on its start within the
 // budget, evaluates the start first, is deterministic for a seed, and refuses what it cannot do.
 #include <catch2/catch.hpp>

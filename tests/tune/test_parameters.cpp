@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The parameter model and the search space: names, bounds, globs, the constraints every decoded
 // candidate keeps (a property test over random rulebases and random points) and the mirror ties.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // run_tune end to end: known parameters recovered from data made by a perturbed rulebase, the
 // same result at any --jobs, --resume after a kill equal to an uninterrupted run, Pareto fronts
 // of non-dominated members, validation with early stopping, and the suite objective measuring

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Physics tests of the plant. Each expected value is computed here from the paper's formulas
 // and Table A1, not read from the model.
 #include <catch2/catch.hpp>

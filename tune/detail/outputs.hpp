@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What run_tune writes besides the histories (internal to the tune module).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A program outside the project that uses the installed library.
 #include <cstdio>
 
