@@ -56,6 +56,9 @@ format-check:
 	if [ -n "$$bad" ]; then echo "not formatted as .clang-format says (run: make format):"; echo "$$bad"; exit 1; fi
 	@heavy=$$(grep -l '#include <CLI/CLI.hpp>' apps/*.cpp apps/*.hpp fuzz/*.cpp 2>/dev/null | grep -v '^apps/main.cpp$$'); \
 	if [ -n "$$heavy" ]; then echo "include <CLI/App.hpp>, not <CLI/CLI.hpp> (apps/cli_options.hpp says why):"; echo "$$heavy"; exit 1; fi
+	@unlicensed=$$(find $(SOURCE_DIRS) \( -path '*/corpus/*' -o -path '*/data/*' \) -prune -o \
+	  \( -name '*.cpp' -o -name '*.hpp' \) -type f -print | sort | xargs grep -L 'SPDX-License-Identifier'); \
+	if [ -n "$$unlicensed" ]; then echo "no SPDX licence line (run: scripts/add-spdx-headers):"; echo "$$unlicensed"; exit 1; fi
 
 clean:
 	@rm -rf build build-debug build-asan build-fuzz
