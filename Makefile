@@ -44,7 +44,7 @@ fuzz: deps
 	@cmake --build --preset fuzz -j $(JOBS)
 	@FUZZ_JOBS=$(FUZZ_JOBS) fuzz/run-fuzzers $(BUILD_DIR_fuzz) $(FUZZ_SECONDS)
 
-SOURCE_DIRS = apps bench common control dsl experiment fuzz fuzzy_engine nav report sim tests tune vehicle
+SOURCE_DIRS = apps bench common control dsl examples experiment export_c fuzz fuzzy_engine nav report sim tests tune vehicle
 
 format:
 	@find $(SOURCE_DIRS) \( -name '*.cpp' -o -name '*.hpp' \) -print0 | xargs -0 clang-format -i

@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   const fz::Engine& engine = *compiled;  // immutable, shareable between threads
-  fz::Workspace workspace(engine);  // the mutable part: one per thread / controller instance
+  fz::Workspace workspace(engine);       // the mutable part: one per thread / controller instance
 
   // 3. By name (allocates: for tools and tests).
   fz::NamedValues named;
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   fz::evaluate(engine, inputs, workspace, outputs, trace);
   for (const fz::RuleTrace& rule : trace.rules)
     if (rule.fired)
-      std::printf("fired:    block %zu rule %zu: %.4f  %s\n", rule.block + 1, rule.rule + 1, rule.activation_degree,
-                  model.rule_blocks[rule.block].rules[rule.rule].text.c_str());
+      std::printf("fired:    block %zu rule %zu: %.4f  %s\n", rule.block + 1, rule.rule + 1,
+                  rule.activation_degree, model.rule_blocks[rule.block].rules[rule.rule].text.c_str());
   return 0;
 }

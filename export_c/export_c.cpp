@@ -101,9 +101,10 @@ void refuse_unsupported(const fuzzy::EngineModel& model) {
       if (std::holds_alternative<fuzzy::Function>(term.shape)) return &term;
     return nullptr;
   };
-  const auto refuse_function = [](const std::string& kind, const std::string& variable, const fuzzy::Term& term) {
-    throw ExportError(kind + " variable '" + variable + "', term '" + term.name +
-                      "': a Function term (" + std::get<fuzzy::Function>(term.shape).formula +
+  const auto refuse_function = [](const std::string& kind, const std::string& variable,
+                                  const fuzzy::Term& term) {
+    throw ExportError(kind + " variable '" + variable + "', term '" + term.name + "': a Function term (" +
+                      std::get<fuzzy::Function>(term.shape).formula +
                       "); export c does not write Function terms yet (docs/export-c.md, \"Not supported\")");
   };
   for (const fuzzy::InputVariable& in : model.inputs)

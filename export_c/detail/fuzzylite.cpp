@@ -102,7 +102,8 @@ std::string centroid_kernel(const std::string& name, bool product, const Scalar&
   const bool f = s.single;
   const std::string sfx = f ? "_ps" : "_pd";
   const auto clip = [&](const std::string& pre, const std::string& row, const std::string& d) {
-    return product ? pre + "mul" + sfx + "(" + d + ", " + row + ")" : pre + "min" + sfx + "(" + row + ", " + d + ")";
+    return product ? pre + "mul" + sfx + "(" + d + ", " + row + ")"
+                   : pre + "min" + sfx + "(" + row + ", " + d + ")";
   };
   // The engine's kernel: blocks of 4 registers of samples, the activated terms' clipped rows
   // folded into them by max, then the two sums; a tail of one register at a time.
@@ -120,14 +121,15 @@ std::string centroid_kernel(const std::string& name, bool product, const Scalar&
     t += "      const " + V + " e = " + pre + "set1" + sfx + "(degrees[k]);\n";
     for (int q = 0; q < 4; ++q) {
       const std::string off = q == 0 ? "r" : "r + " + std::to_string(q * lanes), qs = std::to_string(q);
-      t += "      v" + qs + " = " + pre + "max" + sfx + "(" + clip(pre, pre + "loadu" + sfx + "(" + off + ")", "e") +
-           ", v" + qs + ");\n";
+      t += "      v" + qs + " = " + pre + "max" + sfx + "(" +
+           clip(pre, pre + "loadu" + sfx + "(" + off + ")", "e") + ", v" + qs + ");\n";
     }
     t += "    }\n";
     for (int q = 0; q < 4; ++q) {
-      const std::string qs = std::to_string(q), off = q == 0 ? "x + c" : "x + c + " + std::to_string(q * lanes);
-      t += "    n" + qs + " = " + pre + "add" + sfx + "(n" + qs + ", " + pre + "mul" + sfx + "(v" + qs + ", " + pre +
-           "loadu" + sfx + "(" + off + ")));\n";
+      const std::string qs = std::to_string(q),
+                        off = q == 0 ? "x + c" : "x + c + " + std::to_string(q * lanes);
+      t += "    n" + qs + " = " + pre + "add" + sfx + "(n" + qs + ", " + pre + "mul" + sfx + "(v" + qs +
+           ", " + pre + "loadu" + sfx + "(" + off + ")));\n";
       t += "    d" + qs + " = " + pre + "add" + sfx + "(d" + qs + ", v" + qs + ");\n";
     }
     t += "  }\n";
@@ -136,12 +138,13 @@ std::string centroid_kernel(const std::string& name, bool product, const Scalar&
     t += "    for (k = 0; k < count; ++k)\n";
     t += "      v0 = " + pre + "max" + sfx + "(" +
          clip(pre, pre + "loadu" + sfx + "(rows[k] + c)", pre + "set1" + sfx + "(degrees[k])") + ", v0);\n";
-    t += "    n0 = " + pre + "add" + sfx + "(n0, " + pre + "mul" + sfx + "(v0, " + pre + "loadu" + sfx + "(x + c)));\n";
+    t += "    n0 = " + pre + "add" + sfx + "(n0, " + pre + "mul" + sfx + "(v0, " + pre + "loadu" + sfx +
+         "(x + c)));\n";
     t += "    d0 = " + pre + "add" + sfx + "(d0, v0);\n";
     t += "  }\n";
     const auto sum = [&](const std::string& v) {
-      return pre + "add" + sfx + "(" + pre + "add" + sfx + "(" + v + "0, " + v + "1), " + pre + "add" + sfx + "(" + v +
-             "2, " + v + "3))";
+      return pre + "add" + sfx + "(" + pre + "add" + sfx + "(" + v + "0, " + v + "1), " + pre + "add" + sfx +
+             "(" + v + "2, " + v + "3))";
     };
     t += "  " + pre + "storeu" + sfx + "(n, " + sum("n") + ");\n";
     t += "  " + pre + "storeu" + sfx + "(d, " + sum("d") + ");\n";
@@ -151,8 +154,8 @@ std::string centroid_kernel(const std::string& name, bool product, const Scalar&
   };
   // The SSE2 version (every x86-64 compiler), an AVX version where the compiler targets AVX or
   // (GCC, Clang) can build one function for it, and a dispatcher.
-  const std::string args = "(const " + T + " *const *rows, const " + T + " *degrees, int count, int padded, const " + T +
-                           " *x)";
+  const std::string args =
+      "(const " + T + " *const *rows, const " + T + " *degrees, int count, int padded, const " + T + " *x)";
   const std::string sse2 = name + "_sse2", avx = name + "_avx";
   std::string t = "/* The Centroid of an output whose activations combine per term (Maximum aggregation of\n";
   t += std::string(" * ") + (product ? "AlgebraicProduct" : "Minimum") + " implications): y = max(0, max_k " +
@@ -161,10 +164,12 @@ std::string centroid_kernel(const std::string& name, bool product, const Scalar&
   t += " * partial sums. Without SSE2 the evaluate function has its own plain loop instead. */\n";
   t += "#if defined(" + h.macro("SSE2") + ")\n";
   t += "#if !defined(" + h.macro("AVX") + ")\n";
-  t += "static " + T + " " + sse2 + args + "\n{\n" + simd(f ? "__m128" : "__m128d", "_mm_", f ? 4 : 2) + "}\n#endif\n\n";
+  t += "static " + T + " " + sse2 + args + "\n{\n" + simd(f ? "__m128" : "__m128d", "_mm_", f ? 4 : 2) +
+       "}\n#endif\n\n";
   t += "#if defined(" + h.macro("AVX") + ") || defined(" + h.macro("AVX_AT_RUN_TIME") + ")\n";
   t += "#if defined(" + h.macro("AVX_AT_RUN_TIME") + ")\n__attribute__((target(\"avx\")))\n#endif\n";
-  t += "static " + T + " " + avx + args + "\n{\n" + simd(f ? "__m256" : "__m256d", "_mm256_", f ? 8 : 4) + "}\n";
+  t += "static " + T + " " + avx + args + "\n{\n" + simd(f ? "__m256" : "__m256d", "_mm256_", f ? 8 : 4) +
+       "}\n";
   t += "#endif\n\n";
   t += "static " + T + " " + name + args + "\n{\n";
   t += "#if defined(" + h.macro("AVX") + ")\n";
@@ -196,14 +201,16 @@ class Writer {
     Evaluation e;
     if (!kernels_.empty()) {
       const std::string portable = h_.macro("PORTABLE");
-      e.preamble = "/* SIMD for the Centroid kernel where the compiler targets SSE2 or AVX (define " + portable +
-                   " for\n * plain C everywhere). */\n";
-      e.preamble += "#if !defined(" + portable +
-                    ") && (defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2))\n";
+      e.preamble = "/* SIMD for the Centroid kernel where the compiler targets SSE2 or AVX (define " +
+                   portable + " for\n * plain C everywhere). */\n";
+      e.preamble +=
+          "#if !defined(" + portable +
+          ") && (defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2))\n";
       e.preamble += "#define " + h_.macro("SSE2") + " 1\n#include <emmintrin.h>\n";
       e.preamble += "#if defined(__AVX__)\n#define " + h_.macro("AVX") + " 1\n#include <immintrin.h>\n";
       e.preamble += "#elif defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))\n";
-      e.preamble += "#define " + h_.macro("AVX_AT_RUN_TIME") + " 1  /* an AVX kernel, used where the CPU has AVX */\n";
+      e.preamble +=
+          "#define " + h_.macro("AVX_AT_RUN_TIME") + " 1  /* an AVX kernel, used where the CPU has AVX */\n";
       e.preamble += "#include <immintrin.h>\n#endif\n#endif\n\n";
     }
     e.definitions = definitions_;
@@ -218,7 +225,8 @@ class Writer {
       // Without a NaN degree (the common case), fuzzylite's NaN-ignoring min and max are the
       // plain ones: rules of Minimum `and`s and Maximum `or`s then take the faster form.
       std::string test;
-      for (const std::string& name : value_names_) test += (test.empty() ? "" : " || ") + name + " != " + name;
+      for (const std::string& name : value_names_)
+        test += (test.empty() ? "" : " || ") + name + " != " + name;
       e.body.push_back("const int nan_free = " + (test.empty() ? std::string("1") : "!(" + test + ")") + ";");
     }
     if (!accumulators_.empty()) {
@@ -1049,7 +1057,8 @@ class Writer {
             L_.push_back("    degrees[count++] = " + c + ";");
             L_.push_back("  }");
           }
-          L_.push_back("  value = " + kernel + "(rows, degrees, count, " + std::to_string(plan.padded) + ", " + x + ");");
+          L_.push_back("  value = " + kernel + "(rows, degrees, count, " + std::to_string(plan.padded) +
+                       ", " + x + ");");
           L_.push_back("#else");
           L_.push_back("  " + T() + " num[4] = {" + L(0.0) + "}, den[4] = {" + L(0.0) + "};");
           L_.push_back("  int i, j;");
@@ -1061,7 +1070,8 @@ class Writer {
           L_.push_back("      den[j] += y;");
           L_.push_back("    }");
           L_.push_back("  }");
-          L_.push_back("  value = ((num[0] + num[1]) + (num[2] + num[3])) / ((den[0] + den[1]) + (den[2] + den[3]));");
+          L_.push_back(
+              "  value = ((num[0] + num[1]) + (num[2] + num[3])) / ((den[0] + den[1]) + (den[2] + den[3]));");
           L_.push_back("#endif");
           stack_ += 2 * plan.terms.size() + 8;
         } else {
