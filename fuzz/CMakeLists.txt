@@ -82,6 +82,13 @@ fuzzynav_fuzz_target(navigator SOURCES fuzz_navigator.cpp DICT dict/navigator.di
   LIBS fuzzynav::nav fuzzynav::dsl
   SEEDS scenarios/navigators/*.json tests/nav/data/errors/*.json)
 
+fuzzynav_fuzz_target(tune_data SOURCES fuzz_tune_data.cpp DICT dict/tune_data.dict MAX_LEN 4096
+  LIBS fuzzynav::tune
+  SEEDS tests/tune/data/errors/*.csv fuzz/seeds/eval_csv/* rulebases/*.csv)
+fuzzynav_fuzz_target(tune_history SOURCES fuzz_tune_history.cpp DICT dict/tune_history.dict MAX_LEN 4096
+  LIBS fuzzynav::tune
+  SEEDS fuzz/seeds/tune_history/*)
+
 if(FUZZYNAV_FUZZ)
   set(fuzz_executables "")
   foreach(name IN LISTS FUZZYNAV_FUZZ_TARGETS)
@@ -91,9 +98,3 @@ if(FUZZYNAV_FUZZ)
   string(REPLACE ";" "\n" target_lines "${FUZZYNAV_FUZZ_TARGETS}")
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/targets "${target_lines}\n")
 endif()
-fuzzynav_fuzz_target(tune_data SOURCES fuzz_tune_data.cpp DICT dict/tune_data.dict MAX_LEN 4096
-  LIBS fuzzynav::tune
-  SEEDS tests/tune/data/errors/*.csv fuzz/seeds/eval_csv/* rulebases/*.csv)
-fuzzynav_fuzz_target(tune_history SOURCES fuzz_tune_history.cpp DICT dict/tune_history.dict MAX_LEN 4096
-  LIBS fuzzynav::tune
-  SEEDS fuzz/seeds/tune_history/*)
