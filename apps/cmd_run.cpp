@@ -16,6 +16,7 @@
 #include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "dsl/diagnostic.hpp"
+#include "experiment/inputs.hpp"
 #include "fuzzy_engine/engine.hpp"
 #include "sim/output.hpp"
 #include "sim/run_output.hpp"
@@ -67,25 +68,10 @@ std::optional<sim::Scenario> load_resolved_scenario(const std::string& path, con
   sim::Scenario scenario = std::move(*load.scenario);
   for (const auto& [name, kind] : sim::controller_names())
     if (name == o.controller) scenario.controller = kind;
-  for (const auto& [name, kind] : sim::engine_names())
-    if (name == o.engine) scenario.engine = kind;
-  for (const auto& [name, kind] : sim::integrator_names())
-    if (name == o.integrator) scenario.timing.integrator = kind;
-  // The navigator and the rulebase (docs/navigation.md: a flag beats a file, a rulebase beats
-  // a navigator's rulebase).
-  std::optional<nav::NavigatorSpec> flag_navigator, file_navigator;
-  if (!o.navigator.empty()) {
-    flag_navigator = read_navigator_or_report(o.navigator, err);
-    if (!flag_navigator) return std::nullopt;
-    scenario.navigator = absolute_path(o.navigator);
-  } else if (!scenario.navigator.empty() && scenario.rulebase.empty() && o.rulebase.empty()) {
-    file_navigator = read_navigator_or_report(scenario.navigator, err);
-    if (!file_navigator) return std::nullopt;
-  }
-  scenario.rulebase = choose_rulebase(o.rulebase.empty() ? std::string() : absolute_path(o.rulebase),
-                                      flag_navigator ? &*flag_navigator : nullptr, scenario.rulebase,
-                                      file_navigator ? &*file_navigator : nullptr);
-  if (!o.vehicle.empty()) scenario.vehicle = absolute_path(o.vehicle);
+  // Engine, integrator, navigator, rulebase and vehicle as sweep and bench resolve them.
+  if (!experiment::resolve_run_inputs(scenario, {o.rulebase, o.navigator, o.vehicle, o.engine, o.integrator},
+                                      err))
+    return std::nullopt;
   if (o.mu) sim::apply_mu_override(scenario, *o.mu);
   return scenario;
 }
