@@ -2,10 +2,14 @@
 # Compiler flags shared by every target of the project (PRIVATE, per target).
 function(fuzzynav_target_flags target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
-  # g++ 12 reports false -Wrestrict errors inside std::string's operator+ at -O2
-  # (GCC bug 105651, fixed in g++ 13); the warning stays on for every other compiler.
+  # g++ 12 reports false -Wrestrict, -Warray-bounds and -Wstringop-overflow errors inside
+  # std::string's inlined operator+ at -O2 (GCC bugs 105651, 105329; fixed in g++ 13). Whether
+  # they fire depends on the length of string literals such as FUZZYNAV_SOURCE_DIR, i.e. on
+  # where the repository is checked out: a clone at /check/work/main failed CI on
+  # tests/tune/common.cpp. On g++ 12 they stay warnings, not errors; errors everywhere else.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    target_compile_options(${target} PRIVATE -Wno-restrict)
+    target_compile_options(${target} PRIVATE -Wno-restrict -Wno-error=array-bounds
+                                             -Wno-error=stringop-overflow)
   endif()
   if(FUZZYNAV_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer

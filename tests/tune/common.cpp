@@ -14,7 +14,7 @@
 namespace fuzzynav::test {
 
 std::string source_path(const std::string& relative) {
-  return std::string(FUZZYNAV_SOURCE_DIR) + "/" + relative;
+  return (std::filesystem::path(FUZZYNAV_SOURCE_DIR) / relative).string();
 }
 
 fuzzy::EngineModel load_model(const std::string& relative) {
