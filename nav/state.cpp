@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -50,8 +51,11 @@ std::string_view name_of(NavMode mode) {
 // The recovery machine's memory: where the robot was over the last window, and the current
 // manoeuvre.
 struct NavigatorState::Recovery {
-  std::vector<Point> ring;  // positions, one per navigation step, over the window
-  std::size_t count = 0;    // positions recorded since the ring was last cleared
+  std::vector<Point> ring;     // positions, one per navigation step, over the window
+  std::vector<double> turned;  // |heading change| of each of those steps
+  double turned_sum = 0.0;     // over the window
+  double last_heading = 0.0;
+  std::size_t count = 0;  // positions recorded since the ring was last cleared
   int attempts = 0;
   double since = 0.0;  // when the current state began
   Point from;          // where it began
@@ -104,6 +108,7 @@ NavigatorState::NavigatorState(const Navigator& navigator, std::unique_ptr<fuzzy
     const double period = context.navigation_period > 0.0 ? context.navigation_period : 0.05;
     const std::size_t steps = static_cast<std::size_t>(std::ceil(spec.recovery.window / period - 1e-9)) + 1;
     recovery_->ring.assign(std::max<std::size_t>(steps, 2), Point{});
+    recovery_->turned.assign(recovery_->ring.size(), 0.0);
   }
 }
 
@@ -119,7 +124,10 @@ bool NavigatorState::scan_due(double time) const { return scanner() && time >= n
 
 NavigatorStats NavigatorState::stats() const {
   NavigatorStats s = stats_;
-  if (planner_) s.replans = planner_->replans();
+  if (planner_) {
+    s.replans = planner_->replans();
+    s.expansions = planner_->expansions();
+  }
   if (map_) s.map_cells_known = map_->known_cells();
   return s;
 }
@@ -146,9 +154,44 @@ void NavigatorState::update_layers(const Observation& o) {
   }
   if (planner_) {
     const double start = thread_cpu_seconds();
-    planner_->update(o.pose.position());
+    const bool due = o.time >= next_plan_ - 1e-9;
+    if (due) next_plan_ = o.time + navigator_->spec.planner.replan_period;
+    planner_->update(o.pose.position(), due);
     stats_.planning_cpu_s += thread_cpu_seconds() - start;
   }
+}
+
+namespace {
+// The gaps ahead of and behind the footprint that a set of rays shows: hits within the
+// footprint's width (and 3 cm either side).
+void gaps_of(std::span<const RayReading> rays, const Footprint& f, double& front, double& rear) {
+  constexpr double kSideMargin = 0.03;
+  for (const RayReading& ray : rays) {
+    if (!ray.hit || !std::isfinite(ray.range)) continue;
+    const double x = ray.range * std::cos(ray.angle), y = ray.range * std::sin(ray.angle);
+    if (std::abs(y) > f.half_width + kSideMargin) continue;
+    if (x > 0.0) front = std::min(front, x - f.front);
+    if (x < 0.0) rear = std::min(rear, -x - f.rear);
+  }
+}
+}  // namespace
+
+void NavigatorState::measure_gaps(const Observation& o) {
+  sector_gaps_ = {};
+  gaps_of(o.sector_rays, context_.footprint, sector_gaps_.front, sector_gaps_.rear);
+  if (!o.scan.empty()) {
+    scan_gaps_ = {};
+    gaps_of(o.scan, context_.footprint, scan_gaps_.front, scan_gaps_.rear);
+    scan_at_ = o.pose.position();
+  }
+}
+
+double NavigatorState::front_gap(Point here) const {
+  return std::min(sector_gaps_.front, scan_gaps_.front - distance(here, scan_at_));
+}
+
+double NavigatorState::rear_gap(Point here) const {
+  return std::min(sector_gaps_.rear, scan_gaps_.rear - distance(here, scan_at_));
 }
 
 void NavigatorState::choose_goal(const Observation&) {
@@ -195,9 +238,9 @@ void NavigatorState::recover(const Observation& o) {
 
   // No path in the known map: look around (turn on the spot where there is room), and give up
   // after `unreachable_after`.
-  if (planner_) {
+  if (planner_ && planner_->status() != Planner::Status::NoStart) {
     double& since = no_path_since_;
-    if (!planner_->has_path()) {
+    if (planner_->status() == Planner::Status::NoPath) {
       if (since < 0.0) since = o.time;
       if (o.time - since >= spec.planner.unreachable_after - 1e-9) {
         mode_ = NavMode::Unreachable;
@@ -215,14 +258,32 @@ void NavigatorState::recover(const Observation& o) {
   if (!recovery_) return;
   const RecoverySpec& rs = spec.recovery;
   Recovery& r = *recovery_;
-  auto restart_window = [&] { r.count = 0; };
+  auto restart_window = [&] {
+    r.count = 0;
+    r.turned_sum = 0.0;
+    std::fill(r.turned.begin(), r.turned.end(), 0.0);
+  };
   switch (mode_) {
     case NavMode::Track: {
-      r.ring[r.count % r.ring.size()] = here;
+      // The guard: something straight ahead, closer than the robot needs to stop.
+      const double speed = std::max(0.0, o.forward_speed);
+      const bool blocked_ahead =
+          command_.speed > 0.0 && front_gap(here) < rs.stop_distance + speed * rs.brake_time;
+      // Progress: over the window the robot moved at least min_progress, or it was turning (by
+      // more than a quarter turn: a robot turning round towards its path is not stuck).
+      const std::size_t slot = r.count % r.ring.size();
+      const double turned = r.count > 0 ? std::abs(wrap_angle(o.pose.heading - r.last_heading)) : 0.0;
+      r.turned_sum += turned - r.turned[slot];
+      r.turned[slot] = turned;
+      r.ring[slot] = here;
+      r.last_heading = o.pose.heading;
       ++r.count;
-      if (r.count < r.ring.size()) return;
+      if (r.count < r.ring.size() && !blocked_ahead) return;
       const Point before = r.ring[r.count % r.ring.size()];  // the oldest: a window ago
-      if (distance(here, before) >= rs.min_progress || r.attempts >= rs.max_attempts) return;
+      constexpr double kTurning = 0.5 * std::numbers::pi;
+      if (blocked_ahead && r.attempts >= rs.max_attempts) command_.speed = 0.0;
+      const bool progress = distance(here, before) >= rs.min_progress || r.turned_sum > kTurning;
+      if ((!blocked_ahead && progress) || r.attempts >= rs.max_attempts) return;
       ++r.attempts;
       ++stats_.recoveries;
       mode_ = NavMode::Backoff;
@@ -232,7 +293,7 @@ void NavigatorState::recover(const Observation& o) {
     }
     case NavMode::Backoff: {
       const bool done = distance(here, r.from) >= rs.backoff_distance ||
-                        o.time - r.since >= rs.backoff_time ||
+                        o.time - r.since >= rs.backoff_time || rear_gap(here) < rs.stop_distance ||
                         !room_behind(map_.get(), o.pose, context_.footprint, 0.15);
       if (!done) {
         command_ = {-rs.backoff_speed, 0.0};
@@ -255,6 +316,7 @@ void NavigatorState::recover(const Observation& o) {
         mode_ = NavMode::Track;
         restart_window();
         r.ring[0] = here;
+        r.last_heading = o.pose.heading;
         r.count = 1;
         return;
       }
@@ -273,6 +335,7 @@ Command NavigatorState::step(const Observation& o) {
     command_ = {};
     return command_;
   }
+  if (recovery_) measure_gaps(o);
   update_layers(o);
   choose_goal(o);
 
