@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 cmake_minimum_required(VERSION 3.22)
 project(fuzzynav VERSION 0.1.0 DESCRIPTION "Data-driven fuzzy-logic robot navigation" LANGUAGES CXX)
 
@@ -35,17 +36,19 @@ include(cmake/FuzzynavModule.cmake)
 add_subdirectory(common)
 add_subdirectory(fuzzy_engine)
 add_subdirectory(dsl)
+add_subdirectory(export_c)
 add_subdirectory(vehicle)
 add_subdirectory(control)
 add_subdirectory(nav)
 add_subdirectory(sim)
 add_subdirectory(report)
 add_subdirectory(experiment)
+add_subdirectory(tune)
 
 add_library(fuzzynav INTERFACE)
 add_library(fuzzynav::fuzzynav ALIAS fuzzynav)
 target_link_libraries(fuzzynav INTERFACE
-  fuzzynav_common fuzzynav_dsl fuzzynav_fuzzy_engine fuzzynav_vehicle fuzzynav_control fuzzynav_nav fuzzynav_sim fuzzynav_report fuzzynav_experiment)
+  fuzzynav_common fuzzynav_dsl fuzzynav_export_c fuzzynav_fuzzy_engine fuzzynav_vehicle fuzzynav_control fuzzynav_nav fuzzynav_sim fuzzynav_report fuzzynav_experiment fuzzynav_tune)
 set_target_properties(fuzzynav PROPERTIES EXPORT_NAME fuzzynav)
 install(TARGETS fuzzynav EXPORT fuzzynavTargets)
 

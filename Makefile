@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A thin wrapper over CMake presets (as Neovim's Makefile is over CMake).
 #   make demo   install deps, build, run the paper-labyrinth comparison
 #   make test   install deps, build, run every test through ctest
@@ -43,7 +44,7 @@ fuzz: deps
 	@cmake --build --preset fuzz -j $(JOBS)
 	@FUZZ_JOBS=$(FUZZ_JOBS) fuzz/run-fuzzers $(BUILD_DIR_fuzz) $(FUZZ_SECONDS)
 
-SOURCE_DIRS = apps bench common control dsl experiment fuzz fuzzy_engine nav report sim tests vehicle
+SOURCE_DIRS = apps bench common control dsl examples experiment export_c fuzz fuzzy_engine nav report sim tests tune vehicle
 
 format:
 	@find $(SOURCE_DIRS) \( -name '*.cpp' -o -name '*.hpp' \) -print0 | xargs -0 clang-format -i
@@ -55,6 +56,9 @@ format-check:
 	if [ -n "$$bad" ]; then echo "not formatted as .clang-format says (run: make format):"; echo "$$bad"; exit 1; fi
 	@heavy=$$(grep -l '#include <CLI/CLI.hpp>' apps/*.cpp apps/*.hpp fuzz/*.cpp 2>/dev/null | grep -v '^apps/main.cpp$$'); \
 	if [ -n "$$heavy" ]; then echo "include <CLI/App.hpp>, not <CLI/CLI.hpp> (apps/cli_options.hpp says why):"; echo "$$heavy"; exit 1; fi
+	@unlicensed=$$(find $(SOURCE_DIRS) \( -path '*/corpus/*' -o -path '*/data/*' \) -prune -o \
+	  \( -name '*.cpp' -o -name '*.hpp' \) -type f -print | sort | xargs grep -L 'SPDX-License-Identifier'); \
+	if [ -n "$$unlicensed" ]; then echo "no SPDX licence line (run: scripts/add-spdx-headers):"; echo "$$unlicensed"; exit 1; fi
 
 clean:
 	@rm -rf build build-debug build-asan build-fuzz

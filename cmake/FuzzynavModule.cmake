@@ -1,10 +1,15 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Compiler flags shared by every target of the project (PRIVATE, per target).
 function(fuzzynav_target_flags target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
-  # g++ 12 reports false -Wrestrict errors inside std::string's operator+ at -O2
-  # (GCC bug 105651, fixed in g++ 13); the warning stays on for every other compiler.
+  # g++ 12 reports false -Wrestrict, -Warray-bounds and -Wstringop-overflow errors inside
+  # std::string's inlined operator+ at -O2 (GCC bugs 105651, 105329; fixed in g++ 13). Whether
+  # they fire depends on the length of string literals such as FUZZYNAV_SOURCE_DIR, i.e. on
+  # where the repository is checked out: a clone at /check/work/main failed CI on
+  # tests/tune/common.cpp. On g++ 12 they stay warnings, not errors; errors everywhere else.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    target_compile_options(${target} PRIVATE -Wno-restrict)
+    target_compile_options(${target} PRIVATE -Wno-restrict -Wno-error=array-bounds
+                                             -Wno-error=stringop-overflow)
   endif()
   if(FUZZYNAV_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
@@ -17,6 +22,8 @@ function(fuzzynav_target_flags target)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()
+
+set(FUZZYNAV_HEADER_ONLY_DEPS nlohmann_json::nlohmann_json Boost::headers)
 
 # fuzzynav_add_module(NAME SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
 # Builds the static library fuzzynav_<NAME>, aliased fuzzynav::<NAME> and exported under that
@@ -34,7 +41,18 @@ function(fuzzynav_add_module name)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fuzzynav>)
   target_compile_features(${target} PUBLIC cxx_std_20)
-  target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  # A header-only library used privately (nlohmann-json, Boost's headers) is needed to compile
+  # the module, never to link it: $<BUILD_INTERFACE:> keeps it out of the installed targets'
+  # link interface, so that find_package(fuzzynav) does not ask for it (cmake/fuzzynavConfig).
+  set(private_deps "")
+  foreach(dep IN LISTS ARG_PRIVATE_DEPS)
+    if(dep IN_LIST FUZZYNAV_HEADER_ONLY_DEPS)
+      list(APPEND private_deps "$<BUILD_INTERFACE:${dep}>")
+    else()
+      list(APPEND private_deps "${dep}")
+    endif()
+  endforeach()
+  target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${private_deps})
   fuzzynav_target_flags(${target})
   if(FUZZYNAV_SANITIZE)
     # Sanitized objects need the sanitizer runtimes wherever they are linked, also in a

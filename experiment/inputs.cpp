@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "experiment/inputs.hpp"
 
 #include <filesystem>
@@ -41,6 +42,42 @@ BatchContext make_context(const vehicle::Params& vehicle, const fuzzy::Evaluator
   c.nominal_speed = nominal_speed;
   c.fingerprint_inputs = std::move(fingerprint);
   return c;
+}
+
+std::string RulebaseChoice::with(const nav::NavigatorSpec& navigator) const {
+  return choose_rulebase(rulebase_flag, navigator_flag ? &navigator : nullptr, scenario_rulebase,
+                         navigator_flag ? nullptr : &navigator);
+}
+
+std::string RulebaseChoice::overridden_by(const nav::NavigatorSpec& navigator) const {
+  if (navigator.rulebase.empty()) return {};
+  if (!rulebase_flag.empty()) return "--rulebase " + rulebase_flag;
+  if (!navigator_flag && !scenario_rulebase.empty()) return "the scenario's rulebase " + scenario_rulebase;
+  return {};
+}
+
+bool resolve_run_inputs(sim::Scenario& scenario, const RunInputs& o, std::ostream& err,
+                        RulebaseChoice* choice) {
+  for (const auto& [name, kind] : sim::engine_names())
+    if (name == o.engine) scenario.engine = kind;
+  for (const auto& [name, kind] : sim::integrator_names())
+    if (name == o.integrator) scenario.timing.integrator = kind;
+  // The navigator and the rulebase (docs/navigation.md: a flag beats a file, a rulebase beats a
+  // navigator's rulebase).
+  std::optional<nav::NavigatorSpec> flag_navigator, file_navigator;
+  if (!o.navigator.empty()) {
+    flag_navigator = read_navigator_or_report(o.navigator, err);
+    if (!flag_navigator) return false;
+    scenario.navigator = absolute(o.navigator);
+  } else if (!scenario.navigator.empty() && scenario.rulebase.empty() && o.rulebase.empty()) {
+    file_navigator = read_navigator_or_report(scenario.navigator, err);
+    if (!file_navigator) return false;
+  }
+  if (choice) *choice = RulebaseChoice{absolute(o.rulebase), flag_navigator.has_value(), scenario.rulebase};
+  scenario.rulebase = choose_rulebase(absolute(o.rulebase), flag_navigator ? &*flag_navigator : nullptr,
+                                      scenario.rulebase, file_navigator ? &*file_navigator : nullptr);
+  if (!o.vehicle.empty()) scenario.vehicle = absolute(o.vehicle);
+  return true;
 }
 
 void apply_integrator(sim::SuiteWorlds& worlds, const BenchInputs& inputs) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The inputs of an experiment's runs beyond the worlds: which rulebase, vehicle, engine and
 // integrator (RunInputs, as a command line or a caller gives them), and those inputs loaded once
 // for a suite (BenchInputs: the vehicle, the compiled navigator, the runs' shared context).
@@ -11,6 +12,7 @@
 #include "experiment/rulebase_loader.hpp"
 #include "experiment/runner.hpp"
 #include "fuzzy_engine/evaluator.hpp"
+#include "nav/navigator.hpp"
 #include "sim/suite.hpp"
 #include "vehicle/params.hpp"
 
@@ -67,6 +69,30 @@ struct BenchInputs {
 // printing the reason to `err` (FILE:LINE:COL: error: ... where there is a position).
 std::unique_ptr<BenchInputs> load_bench_inputs(const std::string& suite_path, const RunInputs& given,
                                                std::ostream& err);
+
+// How the rulebase of a resolved scenario was chosen (docs/navigation.md: `--rulebase`, then the
+// rulebase of a navigator given by `--navigator`, then the scenario's, then the scenario
+// navigator's), so that a caller that edits the navigator (a sweep's navigator: pointers) can
+// choose again with the edited one, as `fuzzynav run` would with the edited file.
+struct RulebaseChoice {
+  std::string rulebase_flag;      // --rulebase, absolute; empty: none
+  bool navigator_flag = false;    // the navigator came from --navigator
+  std::string scenario_rulebase;  // the scenario file's own `rulebase` (resolved path); empty: none
+
+  // The rulebase a run with `navigator` in place of the resolved one uses.
+  std::string with(const nav::NavigatorSpec& navigator) const;
+  // Why `navigator`'s own rulebase is not the run's ("" when it is, or when it names none):
+  // "--rulebase X" or "the scenario's rulebase X", which come first.
+  std::string overridden_by(const nav::NavigatorSpec& navigator) const;
+};
+
+// A scenario with the run inputs applied, as `fuzzynav run` resolves it (what --dump-scenario
+// prints): `inputs.engine`, `integrator`, `vehicle` and `navigator` replace the scenario's, and
+// the rulebase is chosen by choose_rulebase (`inputs.rulebase`, the given navigator's, the
+// scenario's, the scenario navigator's). False after printing why to `err` (a navigator file
+// that does not read). `choice`, when given, receives how the rulebase was chosen.
+bool resolve_run_inputs(sim::Scenario& scenario, const RunInputs& inputs, std::ostream& err,
+                        RulebaseChoice* choice = nullptr);
 
 // The worlds as the bench runs them: with inputs.integrator applied.
 void apply_integrator(sim::SuiteWorlds& worlds, const BenchInputs& inputs);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What `run`, `compare` and `bench` share: loading the vehicle and the navigator that a scenario
 // or a suite names: the navigator file (nav/navigator.hpp; none: the paper's navigator), its
 // rulebase, the binding of the two, and one evaluator of the chosen engine. Each error is
@@ -24,6 +25,9 @@ struct NavigatorSources {
   std::string rulebase;     // rulebase file; empty: the navigator's (none is an error naming `origin`)
   std::string navigator;    // navigator file; empty: the paper's navigator (built in)
   std::string engine;       // "native" or "fuzzylite"; empty: native
+  // A navigator already read (a sweep point's edited document): used instead of reading
+  // `navigator` (which then only names it).
+  const nav::NavigatorSpec* spec = nullptr;
 };
 
 struct LoadedNavigator {

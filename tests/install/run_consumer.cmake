@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 function(run)
@@ -16,4 +17,21 @@ if(NOT last_output MATCHES "kp=355.30")
 endif()
 if(NOT EXISTS ${prefix}/bin/fuzzynav)
   message(FATAL_ERROR "the fuzzynav program was not installed")
+endif()
+
+# docs/library.md's examples, as an embedder builds them (ccache, when there is one, as the build).
+set(launcher "")
+if(CCACHE)
+  set(launcher -DCMAKE_CXX_COMPILER_LAUNCHER=${CCACHE})
+endif()
+run(${CMAKE_COMMAND} -S ${EXAMPLES_DIR} -B ${WORK_DIR}/examples -DCMAKE_PREFIX_PATH=${prefix}
+    -DCMAKE_BUILD_TYPE=Release ${launcher})
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/examples -j2)
+run(${WORK_DIR}/examples/evaluate_rulebase ${prefix}/share/fuzzynav/rulebases/rodic_mester.fll)
+if(NOT last_output MATCHES "by name:  speed = " OR NOT last_output MATCHES "fired:")
+  message(FATAL_ERROR "evaluate_rulebase printed an unexpected result:\n${last_output}")
+endif()
+run(${WORK_DIR}/examples/run_scenario ${prefix}/share/fuzzynav/scenarios/paper_labyrinth.json)
+if(NOT last_output MATCHES "reached")
+  message(FATAL_ERROR "run_scenario did not reach the goal:\n${last_output}")
 endif()
