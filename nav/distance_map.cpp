@@ -37,7 +37,9 @@ double DistanceMap::distance(std::int32_t cell) const {
   return s == kFar ? std::numeric_limits<double>::infinity() : std::sqrt(static_cast<double>(s));
 }
 
-void DistanceMap::note_changed(std::int32_t cell) {
+// The private helpers of the hot loops are defined `inline` here: the library is compiled
+// position-independent, and GCC does not inline a function another module could interpose.
+inline void DistanceMap::note_changed(std::int32_t cell) {
   const std::size_t c = static_cast<std::size_t>(cell);
   if (in_pending_[c]) return;
   in_pending_[c] = 1;
@@ -67,8 +69,7 @@ void DistanceMap::remove_obstacle(std::int32_t cell) {
   open_.push(cell, 0);
 }
 
-void DistanceMap::raise(std::int32_t cell) {
-  const int x = cell % width_, y = cell / width_;
+inline void DistanceMap::raise(std::int32_t cell, int x, int y) {
   for (int k = 0; k < 8; ++k) {
     const int nx = x + kDx[k], ny = y + kDy[k];
     if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
@@ -87,10 +88,9 @@ void DistanceMap::raise(std::int32_t cell) {
   to_raise_[static_cast<std::size_t>(cell)] = 0;
 }
 
-void DistanceMap::lower(std::int32_t cell) {
+inline void DistanceMap::lower(std::int32_t cell, int x, int y) {
   const std::int32_t source = nearest_[static_cast<std::size_t>(cell)];
   const int sx = source % width_, sy = source / width_;
-  const int x = cell % width_, y = cell / width_;
   for (int k = 0; k < 8; ++k) {
     const int nx = x + kDx[k], ny = y + kDy[k];
     if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
@@ -111,9 +111,9 @@ void DistanceMap::update() {
     const std::int32_t cell = open_.pop();
     const std::size_t c = static_cast<std::size_t>(cell);
     if (to_raise_[c])
-      raise(cell);
+      raise(cell, cell % width_, cell / width_);
     else if (nearest_[c] >= 0 && obstacle_[static_cast<std::size_t>(nearest_[c])])
-      lower(cell);
+      lower(cell, cell % width_, cell / width_);
   }
   changed_.clear();
   for (std::int32_t cell : pending_) {

@@ -47,8 +47,8 @@ class DistanceMap {
 
  private:
   void note_changed(std::int32_t cell);
-  void raise(std::int32_t cell);
-  void lower(std::int32_t cell);
+  void raise(std::int32_t cell, int x, int y);  // x, y: the cell's column and row
+  void lower(std::int32_t cell, int x, int y);
 
   int width_;
   int height_;

@@ -103,7 +103,9 @@ void OccupancyGrid::set_goal_region(Point target, double radius) {
   for (std::size_t c = 0; c < cost_.size(); ++c) cost_[c] = cost_from_distance(static_cast<std::int32_t>(c));
 }
 
-void OccupancyGrid::observe(std::int32_t cell, float delta, bool is_hit) {
+// The private helpers of the hot loops are defined `inline` here: the library is compiled
+// position-independent, and GCC does not inline a function another module could interpose.
+inline void OccupancyGrid::observe(std::int32_t cell, float delta, bool is_hit) {
   const std::size_t c = static_cast<std::size_t>(cell);
   std::uint32_t& stamp = is_hit ? hit_stamp_[c] : miss_stamp_[c];
   if (stamp == batch_) return;  // one update of each kind per cell and batch of rays
@@ -119,7 +121,7 @@ void OccupancyGrid::observe(std::int32_t cell, float delta, bool is_hit) {
   mark(cell, l > static_cast<float>(spec_.occupied));
 }
 
-void OccupancyGrid::mark(std::int32_t cell, bool occupied) {
+inline void OccupancyGrid::mark(std::int32_t cell, bool occupied) {
   const std::size_t c = static_cast<std::size_t>(cell);
   const std::uint8_t now = occupied ? 1 : 0;
   if (now == occupied_[c]) return;
@@ -160,23 +162,28 @@ void OccupancyGrid::integrate_ray(Point from, double angle, double range, bool h
   double next_j = dy != 0.0 ? (dy > 0.0 ? (j + 1 - gy) : (gy - j)) * delta_j : kHuge;
   const int steps = std::abs(end_i - i) + std::abs(end_j - j);
   const float miss = static_cast<float>(spec_.miss), hit_delta = static_cast<float>(spec_.hit);
+  // The walk selects instead of branching (which axis the next step crosses is data-dependent,
+  // so a branch there mispredicts about every other step); the cell index moves with i and j.
+  // A cell already missed in this batch is passed over at once (observe would do nothing).
+  const std::int32_t cell_step_i = step_i, cell_step_j = step_j * width_;
+  std::int32_t cell = start;
   for (int n = 0;; ++n) {
-    const std::int32_t cell = j * width_ + i;
     // Each step moves one cell along i or j, and the end is `steps` such moves away: the
     // walk reaches it at step `steps` at the earliest, and stops there at the latest.
     if (n >= steps) {
       observe(cell, hit ? hit_delta : miss, hit);
       return;
     }
-    observe(cell, miss, false);
-    if (next_i < next_j) {
-      i += step_i;
-      next_i += delta_i;
-    } else {
-      j += step_j;
-      next_j += delta_j;
-    }
-    if (i < 0 || j < 0 || i >= width_ || j >= height_) return;
+    if (miss_stamp_[static_cast<std::size_t>(cell)] != batch_) observe(cell, miss, false);
+    const bool along_i = next_i < next_j;
+    i = along_i ? i + step_i : i;
+    j = along_i ? j : j + step_j;
+    next_i = along_i ? next_i + delta_i : next_i;
+    next_j = along_i ? next_j : next_j + delta_j;
+    cell += along_i ? cell_step_i : cell_step_j;
+    if (static_cast<unsigned>(i) >= static_cast<unsigned>(width_) ||
+        static_cast<unsigned>(j) >= static_cast<unsigned>(height_))
+      return;
   }
 }
 
@@ -192,7 +199,7 @@ void OccupancyGrid::integrate(const Pose& pose, std::span<const RayReading> rays
   }
 }
 
-float OccupancyGrid::cost_from_distance(std::int32_t cell) const {
+inline float OccupancyGrid::cost_from_distance(std::int32_t cell) const {
   const std::size_t c = static_cast<std::size_t>(cell);
   if (occupied_[c]) return kBlocked;
   const double d = clearance(cell);

@@ -52,24 +52,26 @@ Planner::Planner(const OccupancyGrid& grid, const PlannerSpec& spec, Point targe
   subgoal_ = target;
 }
 
-Planner::Cost Planner::heuristic(std::int32_t a, std::int32_t b) const {
+// The private helpers of the hot loops are defined `inline` here: the library is compiled
+// position-independent, and GCC does not inline a function another module could interpose.
+inline Planner::Cost Planner::heuristic(std::int32_t a, std::int32_t b) const {
   const Cost dx = std::abs(a % width_ - b % width_), dy = std::abs(a / width_ - b / width_);
   return kUnit * (std::max(dx, dy) - std::min(dx, dy)) + kDiagonal * std::min(dx, dy);
 }
 
-std::int32_t Planner::units(float cost) {
+inline std::int32_t Planner::units(float cost) {
   if (cost == kBlocked) return kBlockedUnits;
   if (cost == 1.0f) return static_cast<std::int32_t>(kUnit);  // most cells: llround(kUnit)
   return static_cast<std::int32_t>(std::llround(static_cast<double>(cost) * static_cast<double>(kUnit)));
 }
 
-std::int32_t Planner::cost_seen(std::int32_t cell) const {
+inline std::int32_t Planner::cost_seen(std::int32_t cell) const {
   return spec_.algorithm == PlannerAlgorithm::DStarLite ? cost_[static_cast<std::size_t>(cell)]
                                                         : astar_cost_[static_cast<std::size_t>(cell)];
 }
 
 // A side step costs the cell's units, a diagonal one 1.4142 times that, rounded.
-Planner::Cost Planner::step_cost(int direction, std::int32_t cell_units) {
+inline Planner::Cost Planner::step_cost(int direction, std::int32_t cell_units) {
   if (cell_units == kBlockedUnits) return kNever;
   const Cost u = cell_units;
   return direction < 4 ? u : (u * kDiagonal + kUnit / 2) / kUnit;
@@ -77,15 +79,31 @@ Planner::Cost Planner::step_cost(int direction, std::int32_t cell_units) {
 
 // The cost of moving from a cell to its neighbour `to` in `direction`, as this search sees the
 // costs (D* Lite: its snapshot; A*: its last search's).
-Planner::Cost Planner::edge(std::int32_t to, int direction) const {
+inline Planner::Cost Planner::edge(std::int32_t to, int direction) const {
   return step_cost(direction, cost_seen(to));
 }
 
-Planner::Key Planner::key_of(std::int32_t cell) const {
+inline Planner::Key Planner::key_of(std::int32_t cell) const {
+  return key_at(cell, cell % width_, cell / width_);
+}
+
+// The octile distance from the start (heuristic(start_, cell)) by the coordinates, without a division.
+inline Planner::Cost Planner::from_start(int x, int y) const {
+  const Cost dx = std::abs(x - start_x_), dy = std::abs(y - start_y_);
+  return kUnit * (std::max(dx, dy) - std::min(dx, dy)) + kDiagonal * std::min(dx, dy);
+}
+
+inline Planner::Key Planner::key_at(std::int32_t cell, int x, int y) const {
   const std::size_t c = static_cast<std::size_t>(cell);
   const Cost m = std::min(g_[c], rhs_[c]);
   if (m >= kNever) return {kNever, kNever};
-  return {add(add(m, heuristic(start_, cell)), km_), m};
+  return {add(add(m, from_start(x, y)), km_), m};
+}
+
+void Planner::set_start(std::int32_t cell) {
+  start_ = cell;
+  start_x_ = cell % width_;
+  start_y_ = cell / width_;
 }
 
 void Planner::initialise() {
@@ -95,29 +113,37 @@ void Planner::initialise() {
   open_.clear();
   km_ = 0;
   last_start_ = -1;
-  if (start_ < 0) start_ = goals_.empty() ? 0 : goals_.front();
+  if (start_ < 0) set_start(goals_.empty() ? 0 : goals_.front());
   for (std::int32_t goal : goals_) {
     rhs_[static_cast<std::size_t>(goal)] = 0;
     open_.push(goal, key_of(goal));
   }
 }
 
-Planner::Cost Planner::best_successor(std::int32_t cell) const {
-  const int x = cell % width_, y = cell / width_;
+inline Planner::Cost Planner::best_successor(std::int32_t cell) const {
+  return best_successor_at(cell % width_, cell / width_);
+}
+
+// D* Lite's: the costs of its snapshot (cost_).
+inline Planner::Cost Planner::best_successor_at(int x, int y) const {
   Cost best = kNever;
   for (int k = 0; k < 8; ++k) {
     const int nx = x + kDx[k], ny = y + kDy[k];
     if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
-    const std::int32_t n = ny * width_ + nx;
-    best = std::min(best, add(edge(n, k), g_[static_cast<std::size_t>(n)]));
+    const std::size_t n = static_cast<std::size_t>(ny * width_ + nx);
+    best = std::min(best, add(step_cost(k, cost_[n]), g_[n]));
   }
   return best;
 }
 
-void Planner::update_vertex(std::int32_t cell) {
+inline void Planner::update_vertex(std::int32_t cell) {
+  update_vertex_at(cell, cell % width_, cell / width_);
+}
+
+inline void Planner::update_vertex_at(std::int32_t cell, int x, int y) {
   const std::size_t c = static_cast<std::size_t>(cell);
   if (g_[c] != rhs_[c])
-    open_.push(cell, key_of(cell));
+    open_.push(cell, key_at(cell, x, y));
   else
     open_.remove(cell);
 }
@@ -126,16 +152,22 @@ void Planner::compute_shortest_path() {
   const std::size_t s = static_cast<std::size_t>(start_);
   // Costs are whole numbers (kUnit per cell side): keys compare exactly, so the stop is the
   // paper's, and a cell whose key ties with the start's is decided by g, never by rounding.
-  while (!open_.empty() && (open_.top_key() < key_of(start_) || rhs_[s] > g_[s])) {
+  // The coordinates of the cells are carried along (no division per key), and the edges into
+  // the expanded cell are its side and diagonal step costs (D* Lite's snapshot of its cost).
+  while (!open_.empty() && (open_.top_key() < key_at(start_, start_x_, start_y_) || rhs_[s] > g_[s])) {
     const std::int32_t u = open_.top();
     const std::size_t ui = static_cast<std::size_t>(u);
     const Key old_key = open_.top_key();
-    const Key new_key = key_of(u);
-    ++expansions_;
     const int x = u % width_, y = u / width_;
+    const Key new_key = key_at(u, x, y);
+    ++expansions_;
     if (old_key < new_key) {
       open_.push(u, new_key);
-    } else if (g_[ui] > rhs_[ui]) {
+      continue;
+    }
+    const std::int32_t cu = cost_[ui];
+    const Cost into[2] = {step_cost(0, cu), step_cost(4, cu)};  // side, diagonal
+    if (g_[ui] > rhs_[ui]) {
       g_[ui] = rhs_[ui];
       open_.remove(u);
       for (int k = 0; k < 8; ++k) {
@@ -143,8 +175,8 @@ void Planner::compute_shortest_path() {
         if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
         const std::int32_t n = ny * width_ + nx;
         const std::size_t ni = static_cast<std::size_t>(n);
-        if (!grid_->in_goal(n)) rhs_[ni] = std::min(rhs_[ni], add(edge(u, k), g_[ui]));
-        update_vertex(n);
+        if (!grid_->in_goal(n)) rhs_[ni] = std::min(rhs_[ni], add(into[k >> 2], g_[ui]));
+        update_vertex_at(n, nx, ny);
       }
     } else {
       const Cost g_old = g_[ui];
@@ -154,15 +186,20 @@ void Planner::compute_shortest_path() {
         if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
         const std::int32_t n = ny * width_ + nx;
         const std::size_t ni = static_cast<std::size_t>(n);
-        if (rhs_[ni] == add(edge(u, k), g_old) && !grid_->in_goal(n)) rhs_[ni] = best_successor(n);
-        update_vertex(n);
+        if (rhs_[ni] == add(into[k >> 2], g_old) && !grid_->in_goal(n)) rhs_[ni] = best_successor_at(nx, ny);
+        update_vertex_at(n, nx, ny);
       }
-      update_vertex(u);
+      update_vertex_at(u, x, y);
     }
   }
 }
 
 bool Planner::apply_changes(std::span<const std::int32_t> cells) {
+  // Before the changes every rhs is the best of its successors' g plus the edge (D* Lite keeps
+  // that at every step), and g does not change here: after them, an rhs is that best again
+  // under the new costs. A lowered edge gives it at once (a min); a raised edge that the rhs
+  // came through needs the successors looked at again, done once per cell after all changes
+  // (it then sees every new cost, so the value is the one edge-by-edge repairs end with).
   bool any = false;
   for (std::int32_t v : cells) {
     const std::size_t vi = static_cast<std::size_t>(v);
@@ -178,23 +215,27 @@ bool Planner::apply_changes(std::span<const std::int32_t> cells) {
       const std::int32_t n = ny * width_ + nx;
       if (grid_->in_goal(n)) continue;
       const std::size_t ni = static_cast<std::size_t>(n);
+      std::uint8_t& mark = touched_[ni];
+      if (mark == 0) touched_list_.push_back(n);
+      if (mark == kRecompute) continue;  // looked at again after all the changes anyway
       const Cost c_old = step_cost(k, before);
       const Cost c_new = step_cost(k, now);
-      if (c_old > c_new)
+      if (c_old > c_new) {
         rhs_[ni] = std::min(rhs_[ni], add(c_new, g_[vi]));
-      else if (rhs_[ni] == add(c_old, g_[vi]))
-        rhs_[ni] = best_successor(n);
-      // Its place in the open list once, after all the changes: g, km and the start do not
-      // change meanwhile, so the key is the one its last update would have given it.
-      if (!touched_[ni]) {
-        touched_[ni] = 1;
-        touched_list_.push_back(n);
+        mark = kQueued;
+      } else {
+        mark = rhs_[ni] == add(c_old, g_[vi]) ? kRecompute : kQueued;
       }
     }
   }
+  // Its place in the open list once, after all the changes: g, km and the start do not change
+  // meanwhile, so the key is the one its last update would have given it.
   for (std::int32_t n : touched_list_) {
-    touched_[static_cast<std::size_t>(n)] = 0;
-    update_vertex(n);
+    std::uint8_t& mark = touched_[static_cast<std::size_t>(n)];
+    const int x = n % width_, y = n / width_;
+    if (mark == kRecompute) rhs_[static_cast<std::size_t>(n)] = best_successor_at(x, y);
+    mark = 0;
+    update_vertex_at(n, x, y);
   }
   touched_list_.clear();
   return any;
@@ -478,7 +519,7 @@ bool Planner::update(Point robot, bool replan_due) {
   if (spec_.algorithm == PlannerAlgorithm::DStarLite) {
     bool changed = false;
     if (fresh) {
-      start_ = start;
+      set_start(start);
       initialise();
       initialised_ = true;
       fresh_ = false;
@@ -489,7 +530,7 @@ bool Planner::update(Point robot, bool replan_due) {
     clear_pending();
     if (last_start_ >= 0 && start != last_start_) km_ = add(km_, heuristic(last_start_, start));
     last_start_ = start;
-    start_ = start;
+    set_start(start);
     const long before = expansions_;
     compute_shortest_path();
     if (changed && expansions_ > before) ++replans_;

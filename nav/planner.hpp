@@ -20,6 +20,7 @@
 // Sized once for the grid: nothing allocates after construction.
 #pragma once
 
+#include <compare>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -82,7 +83,7 @@ class Planner {
   struct Key {
     Cost k1 = 0;
     Cost k2 = 0;
-    friend bool operator<(const Key& a, const Key& b) { return a.k1 < b.k1 || (a.k1 == b.k1 && a.k2 < b.k2); }
+    friend auto operator<=>(const Key&, const Key&) = default;  // by k1, then k2
   };
 
   std::int32_t planning_start(Point robot) const;
@@ -92,9 +93,14 @@ class Planner {
   static Cost step_cost(int direction, std::int32_t cell_units);
   Cost edge(std::int32_t to, int direction) const;
   Key key_of(std::int32_t cell) const;
+  Key key_at(std::int32_t cell, int x, int y) const;  // key_of, given the cell's column and row
+  Cost from_start(int x, int y) const;                // heuristic(start_, the cell at x, y)
+  void set_start(std::int32_t cell);                  // start_ and its column and row
   void initialise();
   void update_vertex(std::int32_t cell);
+  void update_vertex_at(std::int32_t cell, int x, int y);
   Cost best_successor(std::int32_t cell) const;
+  Cost best_successor_at(int x, int y) const;
   void compute_shortest_path();
   bool apply_changes(std::span<const std::int32_t> cells);  // whether a cost changed
   void collect_changes();
@@ -119,7 +125,10 @@ class Planner {
   std::vector<std::int32_t> astar_cost_;  // the costs of A*'s last search
   std::vector<std::uint8_t> pending_flag_;
   std::vector<std::int32_t> pending_;  // cells whose cost changed since the last plan
-  std::vector<std::uint8_t> touched_;  // apply_changes: queued in touched_list_
+  // apply_changes: 0, or queued in touched_list_ (kQueued), with its rhs to be found again
+  // from its successors (kRecompute).
+  static constexpr std::uint8_t kQueued = 1, kRecompute = 2;
+  std::vector<std::uint8_t> touched_;
   std::vector<std::int32_t> touched_list_;
   detail::IndexedHeap<Key> open_;
   std::vector<std::uint8_t> closed_;  // A*
@@ -131,6 +140,8 @@ class Planner {
   Cost astar_cost_of_path_ = kNever;
   std::int32_t last_start_ = -1;
   std::int32_t start_ = -1;
+  int start_x_ = 0;  // start_'s column and row
+  int start_y_ = 0;
   bool initialised_ = false;
   bool fresh_ = true;
   bool has_path_ = false;

@@ -4,9 +4,10 @@
 // of D* Lite. The keys live in the heap's entries (only the cells' positions are per cell, so a
 // large grid touches 4 bytes per cell); capacity for every cell is reserved once: nothing
 // allocates after construction. Ties are broken by the cell index, so the order of pops depends
-// only on keys and cells.
+// only on keys and cells. A key is totally ordered by its operator<=>.
 #pragma once
 
+#include <compare>
 #include <cstdint>
 #include <vector>
 
@@ -71,9 +72,8 @@ class IndexedHeap {
 
   // Whether entry a goes before entry b: by key, ties by cell.
   static bool before(const Entry& a, const Entry& b) {
-    if (a.key < b.key) return true;
-    if (b.key < a.key) return false;
-    return a.cell < b.cell;
+    const auto order = a.key <=> b.key;
+    return order != 0 ? order < 0 : a.cell < b.cell;
   }
   void place(std::size_t at, const Entry& entry) {
     heap_[at] = entry;
