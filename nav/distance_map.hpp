@@ -33,7 +33,7 @@ class DistanceMap {
   // distances follow at the next update().
   void set_obstacle(std::int32_t cell);
   void remove_obstacle(std::int32_t cell);
-  bool is_obstacle(std::int32_t cell) const { return obstacle_[static_cast<std::size_t>(cell)] != 0; }
+  bool is_obstacle(std::int32_t cell) const { return cells_[static_cast<std::size_t>(cell)].obstacle != 0; }
 
   // Propagates every change since the last update. The cells whose distance changed are then in
   // changed() (each once) until the next update.
@@ -41,7 +41,9 @@ class DistanceMap {
   std::span<const std::int32_t> changed() const { return changed_; }
 
   // Squared distance in cells to the nearest obstacle cell (kFar beyond max_distance).
-  std::int32_t squared_distance(std::int32_t cell) const { return squared_[static_cast<std::size_t>(cell)]; }
+  std::int32_t squared_distance(std::int32_t cell) const {
+    return cells_[static_cast<std::size_t>(cell)].squared;
+  }
   // The same in cells (infinity beyond max_distance).
   double distance(std::int32_t cell) const;
 
@@ -54,12 +56,16 @@ class DistanceMap {
   int height_;
   int max_distance_;
   std::int32_t max_squared_;
-  std::vector<std::uint8_t> obstacle_;
-  std::vector<std::int32_t> squared_;
-  std::vector<std::int32_t> nearest_;  // the nearest obstacle cell, or -1
-  std::vector<std::uint8_t> to_raise_;
-  std::vector<std::int32_t> before_;  // squared distance when the cell was first touched
-  std::vector<std::uint8_t> in_pending_;
+  // Everything a wave reads or writes of a cell, together (one cache line per cell visited).
+  struct Cell {
+    std::int32_t squared = kFar;
+    std::int32_t nearest = -1;   // the nearest obstacle cell, or -1
+    std::int32_t before = kFar;  // squared distance when the cell was first touched
+    std::uint8_t obstacle = 0;
+    std::uint8_t to_raise = 0;
+    std::uint8_t in_pending = 0;
+  };
+  std::vector<Cell> cells_;
   std::vector<std::int32_t> pending_;  // cells touched since the last update, each once
   std::vector<std::int32_t> changed_;  // cells whose distance the last update changed
   detail::IndexedHeap<std::int32_t> open_;
