@@ -15,6 +15,7 @@
 #include <string_view>
 
 #include "apps/command.hpp"
+#include "dsl/mirror.hpp"
 #include "dsl/rulebase.hpp"
 #include "fuzzy_engine/engine.hpp"
 
@@ -129,56 +130,6 @@ std::string rule_name(const EngineModel& model, const RuleRef& rule) {
   return fuzzy::rule_label(rule);
 }
 
-std::optional<MirrorMap> mirror_from_properties(const EngineModel& model, std::string& error) {
-  error.clear();
-  if (model.properties_json.empty()) return std::nullopt;
-  nlohmann::json properties;
-  try {
-    properties = nlohmann::json::parse(model.properties_json);
-  } catch (const nlohmann::json::exception&) {
-    error = "properties: not a JSON object";
-    return std::nullopt;
-  }
-  if (!properties.is_object() || !properties.contains("mirror")) return std::nullopt;
-  const nlohmann::json& mirror = properties["mirror"];
-  if (!mirror.is_object()) {
-    error = "properties.mirror: expected an object {\"variable\": \"[-]image\", ...}";
-    return std::nullopt;
-  }
-  std::vector<std::pair<std::string, std::string>> entries;
-  for (const auto& [name, image] : mirror.items()) {
-    if (!image.is_string()) {
-      error = "properties.mirror." + name + ": expected a string \"[-]variable\"";
-      return std::nullopt;
-    }
-    entries.emplace_back(name, image.get<std::string>());
-  }
-  auto map = fuzzy::make_mirror_map(model, entries, error);
-  if (!map) error = "properties." + error;
-  return map;
-}
-
-std::string describe_mirror(const EngineModel& model, const MirrorMap& mirror) {
-  std::string text;
-  const auto add = [&](const auto& variables, const std::vector<MirrorMap::Entry>& map) {
-    for (std::size_t v = 0; v < map.size(); ++v) {
-      const std::size_t t = map[v].target;
-      const bool negated = map[v].sign < 0;
-      if (t == v && !negated) continue;
-      if (t < v && map[t].target == v && map[t].sign == map[v].sign) continue;  // the swap, written once
-      std::string item = variables[v].name;
-      if (t != v && map[t].target == v && map[t].sign == map[v].sign)
-        item += std::string(" <-> ") + (negated ? "-" : "") + variables[t].name;
-      else
-        item += std::string(" -> ") + (negated ? "-" : "") + variables[t].name;
-      text += (text.empty() ? "" : ", ") + item;
-    }
-  };
-  add(model.inputs, mirror.inputs);
-  add(model.outputs, mirror.outputs);
-  return text.empty() ? "identity" : text;
-}
-
 namespace {
 
 // Progress of a long analysis on stderr, when stderr is a terminal: a line redrawn in place,
@@ -238,7 +189,7 @@ CoverageCheck check_coverage(const EngineModel& model, const std::string& file, 
       throw UsageError{"--mirror: " + error};
     }
   } else {
-    check.mirror = mirror_from_properties(model, error);
+    check.mirror = dsl::declared_mirror(model, error);
     if (!error.empty()) return fail(error);
   }
   fuzzy::CoverageOptions analysis;
@@ -315,7 +266,7 @@ CoverageCheck check_coverage(const EngineModel& model, const std::string& file, 
   if (r.symmetry) {
     for (const RuleRef& rule : r.symmetry->unmirrored_rules)
       warn("symmetry: rule " + rule_name(model, rule) + " has no mirror image under " +
-               describe_mirror(model, *mirror),
+               dsl::describe_mirror(model, *mirror),
            &rule);
     for (const fuzzy::SymmetryResult& s : r.symmetry->outputs)
       if (s.relative > r.options.symmetry_tolerance)
@@ -413,7 +364,7 @@ std::string coverage_text(const EngineModel& model, const CoverageReport& r, con
   out << "\n";
   if (r.symmetry && mirror) {
     const fuzzy::SymmetryReport& s = *r.symmetry;
-    out << "  symmetry (mirror: " << describe_mirror(model, *mirror) << "):\n";
+    out << "  symmetry (mirror: " << dsl::describe_mirror(model, *mirror) << "):\n";
     out << "    rules without a mirror image: " << rule_list(model, s.unmirrored_rules) << "\n";
     out << "    terms without a mirror image:";
     if (s.unmirrored_terms.empty()) out << " none";
@@ -509,7 +460,7 @@ nlohmann::json coverage_json(const EngineModel& model, const CoverageReport& r, 
                          {"at", point_json(model, o.at)},
                          {"value", number_or_null(o.value)},
                          {"mirrored_value", number_or_null(o.mirrored_value)}});
-    out["symmetry"] = {{"mirror", describe_mirror(model, *mirror)},
+    out["symmetry"] = {{"mirror", dsl::describe_mirror(model, *mirror)},
                        {"unmirrored_rules", rules_out},
                        {"unmirrored_terms", terms_out},
                        {"samples", s.samples},

@@ -45,13 +45,7 @@ struct CoverageCheck {
   std::optional<fuzzy::MirrorMap> mirror;
 };
 
-// The mirror map declared in the model's properties (`{"mirror": {"course": "-course",
-// "proximityRgt": "proximityLft", "yawrate": "-yawrate"}}`): std::nullopt with an empty `error`
-// when there is none, std::nullopt with `error` set when it is malformed.
-std::optional<fuzzy::MirrorMap> mirror_from_properties(const fuzzy::EngineModel& model, std::string& error);
-
-// "course -> -course, proximityRgt <-> proximityLft, yawrate -> -yawrate" (identities left out).
-std::string describe_mirror(const fuzzy::EngineModel& model, const fuzzy::MirrorMap& mirror);
+// The mirror map declared in the model's properties: dsl::declared_mirror (dsl/mirror.hpp).
 
 // Runs the analysis on `model`, read from `file` whose text is `source` (it points warnings at
 // rule lines). A

@@ -6,6 +6,7 @@
 fuzzynav_add_module(dsl
   SOURCES
     rulebase.cpp
+    mirror.cpp
     detail/compile.cpp
     detail/error_handler.cpp
     detail/fcl.cpp

@@ -8,38 +8,13 @@
 #include <map>
 #include <tuple>
 
+#include "dsl/mirror.hpp"
+
 namespace fuzzynav::tune {
 
 using fuzzy::EngineModel;
 using fuzzy::MirrorMap;
 using fuzzy::TermShape;
-
-std::optional<MirrorMap> declared_mirror(const EngineModel& model, std::string& error) {
-  error.clear();
-  if (model.properties_json.empty()) return std::nullopt;
-  const nlohmann::json properties = nlohmann::json::parse(model.properties_json, nullptr, false);
-  if (properties.is_discarded() || !properties.is_object()) {
-    error = "properties: not a JSON object";
-    return std::nullopt;
-  }
-  if (!properties.contains("mirror")) return std::nullopt;
-  const nlohmann::json& mirror = properties["mirror"];
-  if (!mirror.is_object()) {
-    error = "properties.mirror: expected an object {\"variable\": \"[-]image\", ...}";
-    return std::nullopt;
-  }
-  std::vector<std::pair<std::string, std::string>> entries;
-  for (const auto& [name, image] : mirror.items()) {
-    if (!image.is_string()) {
-      error = "properties.mirror." + name + ": expected a string \"[-]variable\"";
-      return std::nullopt;
-    }
-    entries.emplace_back(name, image.get<std::string>());
-  }
-  auto map = fuzzy::make_mirror_map(model, entries, error);
-  if (!map) error = "properties." + error;
-  return map;
-}
 
 namespace {
 
@@ -104,30 +79,12 @@ std::vector<SlotImage> identity_layout(std::size_t slots) {
   return out;
 }
 
-std::string describe(const EngineModel& model, const MirrorMap& mirror) {
-  std::string text;
-  const auto add = [&](const auto& variables, const std::vector<MirrorMap::Entry>& map) {
-    for (std::size_t v = 0; v < map.size(); ++v) {
-      const std::size_t t = map[v].target;
-      const bool negated = map[v].sign < 0;
-      if (t == v && !negated) continue;
-      if (t < v) continue;  // a swap, written once
-      std::string item =
-          variables[v].name + (t == v ? " -> " : " <-> ") + (negated ? "-" : "") + variables[t].name;
-      text += (text.empty() ? "" : ", ") + item;
-    }
-  };
-  add(model.inputs, mirror.inputs);
-  add(model.outputs, mirror.outputs);
-  return text.empty() ? "the identity" : text;
-}
-
 }  // namespace
 
 MirrorTies mirror_ties(const EngineModel& model, std::span<const Parameter> parameters,
                        const std::vector<bool>& free) {
   std::string error;
-  const std::optional<MirrorMap> mirror = declared_mirror(model, error);
+  const std::optional<MirrorMap> mirror = dsl::declared_mirror(model, error);
   if (!error.empty()) throw TuneError(false, "--mirror: " + error);
   if (!mirror)
     throw TuneError(false,
@@ -153,7 +110,7 @@ MirrorTies mirror_ties(const EngineModel& model, std::span<const Parameter> para
   MirrorTies ties;
   ties.image.resize(parameters.size());
   for (std::size_t i = 0; i < parameters.size(); ++i) ties.image[i] = {i, 1.0};
-  ties.description = describe(model, *mirror);
+  ties.description = dsl::describe_mirror(model, *mirror);
   if (!symmetry.unmirrored_rules.empty()) {
     std::string list;
     for (const auto& r : symmetry.unmirrored_rules) list += (list.empty() ? "" : ", ") + fuzzy::rule_label(r);

@@ -21,10 +21,6 @@
 
 namespace fuzzynav::tune {
 
-// The mirror map declared in properties.mirror. nullopt with an empty `error` when the
-// rulebase declares none, with `error` set when it is malformed.
-std::optional<fuzzy::MirrorMap> declared_mirror(const fuzzy::EngineModel& model, std::string& error);
-
 struct MirrorTies {
   // For each parameter (list_parameters order): its image's index and sign (image value ==
   // sign * value). A parameter that maps to itself with sign 1 is its own image.

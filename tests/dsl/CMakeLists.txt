@@ -5,6 +5,7 @@ fuzzynav_add_test(dsl
     test_diagnostic.cpp
     test_fcl.cpp
     test_fll.cpp
+    test_mirror.cpp
     test_fuzzylite_differential.cpp
     test_fis.cpp
     test_golden.cpp

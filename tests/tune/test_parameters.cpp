@@ -11,6 +11,7 @@
 #include "common.hpp"
 #include "fuzzy_engine/coverage.hpp"
 #include "fuzzy_engine/engine.hpp"
+#include "dsl/mirror.hpp"
 #include "tune/mirror.hpp"
 #include "tune/parameters.hpp"
 
@@ -235,7 +236,7 @@ TEST_CASE("mirror ties keep the rulebase symmetric: coverage's symmetry check pa
           "[tune][parameters][mirror]") {
   const fuzzy::EngineModel start = test::load_model("tests/tune/data/mirror_shapes.json");
   std::string error;
-  const std::optional<fuzzy::MirrorMap> mirror = tune::declared_mirror(start, error);
+  const std::optional<fuzzy::MirrorMap> mirror = dsl::declared_mirror(start, error);
   REQUIRE(mirror);
   const ParameterSpace space(start, {0.5, {"*"}, {}, true});
   CHECK(space.mirrored());
