@@ -5,11 +5,13 @@
 // with FUZZYNAV_UPDATE_GOLDEN=1 test_nav "[golden]", then review the diff).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "common/diagnostic.hpp"
 #include "dsl/rulebase.hpp"
@@ -74,11 +76,21 @@ GOLDEN("not_an_object", "a document that is no object")
 GOLDEN("nothing_seen_below_range", "cross-member checks: nothing_seen and range, the occupied threshold")
 GOLDEN("bind_errors", "binding to a rulebase: unknown inputs and outputs, an input without a feature")
 
+// Every navigator file shipped in scenarios/navigators/, so that a new one is checked too.
+static std::vector<fs::path> shipped_navigators() {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(kSource / "scenarios" / "navigators"))
+    if (entry.path().extension() == ".json") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 TEST_CASE("the shipped navigators read and bind to their rulebases", "[navigator]") {
-  for (const char* name : {"paper.json", "eight_sectors.json"}) {
-    const fs::path file = kSource / "scenarios" / "navigators" / name;
+  const std::vector<fs::path> files = shipped_navigators();
+  REQUIRE(files.size() >= 4);  // paper, eight_sectors, planned, planned_sectors at least
+  for (const fs::path& file : files) {
     const nav::NavigatorLoad load = nav::load_navigator(file);
-    INFO(name << ": " << common::format(load.diagnostics));
+    INFO(file.filename().string() << ": " << common::format(load.diagnostics));
     REQUIRE(load.ok());
     CHECK(load.diagnostics.empty());
     REQUIRE_FALSE(load.spec->rulebase.empty());
@@ -110,13 +122,12 @@ TEST_CASE("paper.json is the built-in default navigator", "[navigator]") {
 }
 
 TEST_CASE("a navigator written with every default reads back to the same navigator", "[navigator]") {
-  for (const char* name : {"paper.json", "eight_sectors.json"}) {
-    const fs::path file = kSource / "scenarios" / "navigators" / name;
+  for (const fs::path& file : shipped_navigators()) {
     const nav::NavigatorLoad load = nav::load_navigator(file);
     REQUIRE(load.ok());
     const std::string written = nav::to_json_text(*load.spec, file.parent_path());
     const nav::NavigatorLoad again = nav::parse_navigator(written, "written.json", file.parent_path());
-    INFO(name << ":\n" << written << common::format(again.diagnostics));
+    INFO(file.filename().string() << ":\n" << written << common::format(again.diagnostics));
     REQUIRE(again.ok());
     CHECK(nav::to_json_text(*again.spec, file.parent_path()) == written);
     CHECK(again.spec->rulebase == load.spec->rulebase);
