@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The navigation layers' costs (issue 14, item 7): one scan into the occupancy grid (with the
 // distance transform and the costs it changes), and one replan after a wall appears across the
 // path, D* Lite's repair against A* searched afresh on the same grid in the same run (the peer:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the navigation layers are for, in closed loop with the paper's rulebase unchanged
 // (scenarios/navigators/planned.json): situations where the reactive navigator fails, and a
 // target that cannot be reached. Real runs of the simulation; each a few seconds of CPU or less.

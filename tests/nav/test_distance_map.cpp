@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The incremental distance transform (nav/distance_map.hpp) against brute force: after every
 // batch of obstacles added and removed, every cell's squared distance to its nearest obstacle
 // cell (capped) is the exact one, and changed() lists exactly the cells whose distance changed.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The online map (nav/occupancy_grid.hpp): what one ray does to the log-odds of the cells it
 // crosses, inflation and the clearance cost from the distance transform, the goal disc.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The planner (nav/planner.hpp) on grids whose answers are known: path costs against closed-form
 // octile lengths, D* Lite repaired after map changes against a fresh A*, the sub-goal at the
 // look-ahead, no path to a sealed target.
