@@ -93,23 +93,9 @@ std::string c_identifier(std::string_view text) {
 namespace {
 
 // What the engine evaluates but the exporter does not write yet (docs/export-c.md, "Not
-// supported"): fuzzylite's Function terms and chained inference (antecedents over outputs).
+// supported"): chained inference (antecedents over outputs).
 // Refused with the variable, term or rule named, rather than exported wrongly.
 void refuse_unsupported(const fuzzy::EngineModel& model) {
-  const auto function_term = [](const std::vector<fuzzy::Term>& terms) -> const fuzzy::Term* {
-    for (const fuzzy::Term& term : terms)
-      if (std::holds_alternative<fuzzy::Function>(term.shape)) return &term;
-    return nullptr;
-  };
-  const auto refuse_function = [](const std::string& kind, const std::string& variable, const fuzzy::Term& term) {
-    throw ExportError(kind + " variable '" + variable + "', term '" + term.name +
-                      "': a Function term (" + std::get<fuzzy::Function>(term.shape).formula +
-                      "); export c does not write Function terms yet (docs/export-c.md, \"Not supported\")");
-  };
-  for (const fuzzy::InputVariable& in : model.inputs)
-    if (const fuzzy::Term* term = function_term(in.terms)) refuse_function("input", in.name, *term);
-  for (const fuzzy::OutputVariable& out : model.outputs)
-    if (const fuzzy::Term* term = function_term(out.terms)) refuse_function("output", out.name, *term);
   for (const fuzzy::RuleBlock& block : model.rule_blocks)
     for (std::size_t r = 0; r < block.rules.size(); ++r)
       for (const fuzzy::Proposition& p : block.rules[r].propositions)
@@ -213,17 +199,24 @@ CFiles generate(const fuzzy::EngineModel& model, const Options& options) {
   h += " * output, for fuzzylite's lock-previous (an output that no rule activates keeps its previous\n";
   h += " * value instead of taking its default). One per controller instance; set it up with\n";
   h += " * " + name + "_init(). */\n";
-  h += "typedef struct " + name + "_state {\n  " + T + " previous[" + out_count + "];\n} " + name +
+  if (evaluation.keeps_outputs) {
+    h += "/* And, because a Function term reads output variables, each output's value from the last\n";
+    h += " * evaluation (`last`: NaN before the first), which those terms read as fuzzylite does. */\n";
+  }
+  h += "typedef struct " + name + "_state {\n  " + T + " previous[" + out_count + "];\n" +
+       (evaluation.keeps_outputs ? "  " + T + " last[" + out_count + "];\n" : std::string()) + "} " + name +
        "_state;\n\n";
   h += "/* A fresh state, as a newly loaded engine's. */\n";
   h += "void " + name + "_init(" + name + "_state *state);\n\n";
   h += "/* Evaluates the controller: inputs[] in the order above, outputs[] receives one value per\n";
   h += " * output (NaN where the engine gives NaN). Returns 0, or 1 when an input is NaN (the outputs\n";
   h += " * are then what the engine computes for it). Each call starts from a fresh state (no\n";
-  h += " * lock-previous history: use " + name + "_evaluate_state for a time series). */\n";
+  h += " * history, as `fuzzynav eval` from a freshly loaded engine: no lock-previous value" +
+       std::string(evaluation.keeps_outputs ? ", and the\n * outputs' previous values that Function terms read are NaN" : "") +
+       "; use " + name + "_evaluate_state for a time series). */\n";
   h += "int " + name + "_evaluate(const double inputs[" + in_count + "], double outputs[" + out_count +
        "]);\n\n";
-  h += "/* The same, with the lock-previous history kept in *state (updated by the call). */\n";
+  h += "/* The same, with the history kept in *state (updated by the call). */\n";
   h += "int " + name + "_evaluate_state(" + name + "_state *state, const double inputs[" + in_count +
        "], double outputs[" + out_count + "]);\n\n";
   h += "#ifdef __cplusplus\n}\n#endif\n\n#endif /* " + NAME + "_H */\n";
@@ -244,7 +237,9 @@ CFiles generate(const fuzzy::EngineModel& model, const Options& options) {
   c += helpers.definitions(scalar);
   c += evaluation.definitions;
   c += "void " + name + "_init(" + name + "_state *state)\n{\n  int o;\n";
-  c += "  for (o = 0; o < " + out_count + "; ++o) state->previous[o] = NAN;\n}\n\n";
+  c += "  for (o = 0; o < " + out_count + "; ++o) state->previous[o] = NAN;\n";
+  if (evaluation.keeps_outputs) c += "  for (o = 0; o < " + out_count + "; ++o) state->last[o] = NAN;\n";
+  c += "}\n\n";
   c += "int " + name + "_evaluate_state(" + name + "_state *state, const double inputs[" + in_count +
        "], double outputs[" + out_count + "])\n{\n";
   c += "  int status = 0;\n";

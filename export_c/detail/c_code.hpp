@@ -47,6 +47,7 @@ class Helpers {
   std::string definitions(const Scalar& scalar) const;
 
   // A file-scope name of the generated file: PREFIX_name.
+  const std::string& prefix() const { return prefix_; }
   std::string local(const std::string& name) const { return prefix_ + "_" + name; }
   // A macro name of the generated file: PREFIX (in upper case) _name.
   std::string macro(const std::string& name) const;

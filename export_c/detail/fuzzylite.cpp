@@ -14,8 +14,11 @@
 #include <utility>
 #include <variant>
 
+#include "export_c/detail/function_c.hpp"
 #include "export_c/detail/generator.hpp"
 #include "export_c/detail/terms.hpp"
+#include "export_c/export_c.hpp"
+#include "fuzzy_engine/function.hpp"
 #include "fuzzy_engine/membership.hpp"
 #include "fuzzy_engine/operators.hpp"
 
@@ -81,6 +84,7 @@ struct OutputPlan {
   OutputKind kind = OutputKind::Default;
   std::vector<Slot> slots;          // in static program order
   bool dynamic_order = false;       // a Highest/Lowest block feeds it: activations in a list
+  bool deferred = false;  // Weighted, with a Function term over outputs: summed at defuzzification
   std::set<std::int32_t> terms;     // terms some slot activates
   TNorm combined = TNorm::Minimum;  // Combined
   std::size_t resolution = 0;       // integral
@@ -185,6 +189,9 @@ class Writer {
       : m_(model), s_(scalar), h_(helpers), input_used_(model.inputs.size(), false) {}
 
   Evaluation run() {
+    for (const auto* terms : all_terms())
+      for (const Term& term : *terms)
+        if (const auto* f = std::get_if<Function>(&term.shape)) reads_outputs_ = reads_outputs_ || fuzzy::reads_outputs(f->program);
     plan_outputs();
     write_accumulators();
     for (std::size_t b = 0, first_rule = 0; b < m_.rule_blocks.size(); ++b) {
@@ -206,7 +213,8 @@ class Writer {
       e.preamble += "#define " + h_.macro("AVX_AT_RUN_TIME") + " 1  /* an AVX kernel, used where the CPU has AVX */\n";
       e.preamble += "#include <immintrin.h>\n#endif\n#endif\n\n";
     }
-    e.definitions = definitions_;
+    e.definitions = function_helpers(function_ops_, h_.prefix()) + definitions_;
+    e.keeps_outputs = reads_outputs_;
     e.body = input_statements(m_, input_used_, s_, h_);
     if (!values_.empty()) {
       e.body.push_back("");
@@ -241,6 +249,12 @@ class Writer {
 
  private:
   std::string L(double v) const { return s_.literal(v); }
+  std::vector<const std::vector<Term>*> all_terms() const {
+    std::vector<const std::vector<Term>*> all;
+    for (const InputVariable& in : m_.inputs) all.push_back(&in.terms);
+    for (const OutputVariable& out : m_.outputs) all.push_back(&out.terms);
+    return all;
+  }
   std::string T() const { return s_.type(); }
 
   // ---- inputs and memberships -----------------------------------------------------------------
@@ -257,6 +271,38 @@ class Writer {
     if (const auto* linear = std::get_if<Linear>(&shape))
       for (std::size_t i = 0; i < m_.inputs.size() && i < linear->coefficients.size(); ++i) input(i);
     return term_value(shape, names, s_);
+  }
+
+  // A call of the C function of Function term `shape` (written once per `key`) at `x`, with the
+  // variables it reads: the inputs after lock-range, and the outputs' values as fuzzylite's
+  // getValue() returns them now, which state->last holds (the previous evaluation's until an
+  // output is defuzzified: write_output updates it right after each output, in order).
+  std::string function_call(const TermShape& shape, const std::string& key, const std::string& comment,
+                            const std::string& x) {
+    const Function& function = std::get<Function>(shape);
+    auto it = functions_.find(key);
+    if (it == functions_.end()) {
+      const std::string name = h_.local("fn_") + key;
+      FunctionC c = function_c(function, name, comment + ": Function " + function.formula, h_.prefix(),
+                               function_ops_);
+      definitions_ += c.definition + "\n";
+      it = functions_.emplace(key, std::make_pair(name, std::move(c))).first;
+    }
+    const auto& [name, c] = it->second;
+    std::string call = name + "(" + x;
+    for (int i : c.inputs) call += ", " + input(static_cast<std::size_t>(i));
+    for (int o : c.outputs) {
+      uses_state_ = true;
+      call += ", state->last[" + std::to_string(o) + "]";
+    }
+    call += ")";
+    return s_.single ? "(float)" + call : call;
+  }
+
+  // A Function term over variables: evaluated at every sample point in every evaluation.
+  bool is_dynamic_function(std::size_t o, std::int32_t t) const {
+    const auto* f = std::get_if<Function>(&m_.outputs[o].terms[static_cast<std::size_t>(t)].shape);
+    return f != nullptr && fuzzy::reads_variables(f->program);
   }
 
   // The membership function of input term (i, t), written once.
@@ -282,6 +328,9 @@ class Writer {
     std::string value;
     if (std::holds_alternative<Constant>(shape) || std::holds_alternative<Linear>(shape))
       value = value_of(shape);
+    else if (std::holds_alternative<Function>(shape))
+      value = function_call(shape, "in" + std::to_string(i) + "_" + std::to_string(t),
+                            "input " + m_.inputs[i].name + ", term " + m_.inputs[i].terms[t].name, input(i));
     else
       value = input_mf(i, t) + "(" + input(i) + ")";
     const std::string name = "m" + std::to_string(slots_.size());
@@ -434,6 +483,11 @@ class Writer {
       }
       if (!is_integral(out.defuzzifier->kind)) {
         plan.kind = OutputKind::Weighted;
+        // The engine evaluates the terms at defuzzification, where a Function term reads the new
+        // values of the outputs before this one: keep the activations in order, sum them then.
+        for (std::int32_t t : plan.terms)
+          if (const auto* f = std::get_if<Function>(&out.terms[static_cast<std::size_t>(t)].shape))
+            plan.deferred = plan.deferred || fuzzy::reads_outputs(f->program);
         continue;
       }
       if (!std::isfinite(out.minimum + out.maximum)) {
@@ -472,7 +526,7 @@ class Writer {
     const int n = out.defuzzifier->resolution;
     for (std::int32_t t : plan.terms) {
       const TermShape& shape = out.terms[static_cast<std::size_t>(t)].shape;
-      if (std::holds_alternative<Linear>(shape)) return false;
+      if (std::holds_alternative<Linear>(shape) || is_dynamic_function(o, t)) return false;
       for (int i = 0; i < n; ++i) {
         const double left = membership(shape, out.minimum + (static_cast<double>(i) + 0.5) * dx);
         if (!(std::isfinite(left) && left >= 0.0)) return false;
@@ -504,7 +558,15 @@ class Writer {
           accumulators_.push_back("int a" + std::to_string(o) + " = 0;  /* " + name + " activated */");
           break;
         case OutputKind::Weighted:
-          if (m_.outputs[o].defuzzifier->kind == DefuzzifierKind::WeightedSum) {
+          if (plan.deferred) {
+            const std::string k = std::to_string(plan.slots.size());
+            accumulators_.push_back("int a" + std::to_string(o) + " = 0, l" + std::to_string(o) + "[" + k +
+                                    "] = {0}, n" + std::to_string(o) + " = 0;  /* " + name +
+                                    ": activated; the consequents in order, */");
+            accumulators_.push_back(T() + " g" + std::to_string(o) + "[" + k + "] = {" + L(0.0) +
+                                    "};  /* and their degrees */");
+            stack_ += plan.slots.size() * 2;
+          } else if (m_.outputs[o].defuzzifier->kind == DefuzzifierKind::WeightedSum) {
             accumulators_.push_back("int a" + std::to_string(o) + " = 0;  /* " + name +
                                     ": activated; sum of w z */");
             accumulators_.push_back(T() + " " + out_var("ws", o) + " = " + L(0.0) + ";");
@@ -559,6 +621,11 @@ class Writer {
     const TermShape& shape = out.terms[static_cast<std::size_t>(t)].shape;
     if (std::holds_alternative<Constant>(shape) || std::holds_alternative<Linear>(shape))
       return value_of(shape);
+    if (const auto* function = std::get_if<Function>(&shape)) {
+      // TakagiSugeno and Tsukamoto alike: a Function is evaluated at the degree (docs/engine.md).
+      return function_call(shape, "out" + std::to_string(o) + "_" + std::to_string(t),
+                           "output " + out.name + ", term " + out.terms[static_cast<std::size_t>(t)].name, w);
+    }
     // Automatic treats each term by its own type: Constant and Linear their value, the others
     // their Tsukamoto value, as fuzzylite does (docs/engine.md).
     const bool takagi_sugeno = out.defuzzifier->weighted_type == WeightedType::TakagiSugeno;
@@ -610,6 +677,12 @@ class Writer {
         return;
       case OutputKind::Weighted:
         lines.push_back(indent + a + " = 1;");
+        if (plan.deferred) {
+          const std::string n = "n" + std::to_string(o);
+          lines.push_back(indent + "l" + std::to_string(o) + "[" + n + "] = " + std::to_string(s) + ";");
+          lines.push_back(indent + "g" + std::to_string(o) + "[" + n + "++] = t;");
+          return;
+        }
         lines.push_back(indent + out_var("ws", o) + " += t * " + weighted_value(o, slot.term, "t") + ";");
         if (m_.outputs[o].defuzzifier->kind != DefuzzifierKind::WeightedSum)
           lines.push_back(indent + out_var("ww", o) + " += t;");
@@ -930,6 +1003,8 @@ class Writer {
       // (declared by write_output before the defuzzifier's loop)
       return "lin" + std::to_string(o) + "_" + std::to_string(t);
     }
+    if (is_dynamic_function(o, t))  // filled by write_output before the defuzzifier's loop
+      return (right ? "fright" : "frow") + std::to_string(o) + "_" + std::to_string(t);
     std::vector<double> values(plan.padded, 0.0);
     for (std::size_t i = 0; i < plan.resolution; ++i) {
       if (right) {
@@ -1150,6 +1225,47 @@ class Writer {
     }
   }
 
+  // The rows of output o's Function terms over variables, at the sample points (and the
+  // Bisector's right-hand points), as the engine's fill_dynamic_rows computes them.
+  void write_function_rows(std::size_t o) {
+    const OutputVariable& out = m_.outputs[o];
+    const OutputPlan& plan = plans_[o];
+    const bool bisector = out.defuzzifier->kind == DefuzzifierKind::Bisector;
+    const std::string n = std::to_string(plan.resolution);
+    for (const bool right : {false, true}) {
+      if (right && !bisector) break;
+      std::string points;
+      for (std::int32_t t : plan.terms) {
+        if (!is_dynamic_function(o, t)) continue;
+        if (points.empty()) {
+          std::vector<double> x(plan.resolution);
+          for (std::size_t i = 0; i < plan.resolution; ++i)
+            x[i] = right ? out.maximum - (static_cast<double>(plan.resolution - 1 - i) + 0.5) * plan.dx : plan.x[i];
+          points = h_.local(right ? "fright_x" : "frow_x") + std::to_string(o);
+          definitions_ += "/* output " + comment_text(out.name) + ": the " +
+                          (right ? "Bisector's right-hand" : "defuzzifier's") +
+                          " sample points, for its Function terms */\n";
+          definitions_ += "static const double " + points + "[" + n + "] = " +
+                          array_initializer(Scalar{false}, x, 4, "    ") + ";\n\n";
+        }
+        const std::string r = row(o, t, right);
+        const std::string key = "out" + std::to_string(o) + "_" + std::to_string(t);
+        outputs_.push_back("    " + T() + " " + r + "[" + n + "];");
+        outputs_.push_back("    {");
+        outputs_.push_back("      int k;");
+        outputs_.push_back("      for (k = 0; k < " + n + "; ++k)");
+        outputs_.push_back("        " + r + "[k] = " +
+                           function_call(out.terms[static_cast<std::size_t>(t)].shape, key,
+                                         "output " + out.name + ", term " +
+                                             out.terms[static_cast<std::size_t>(t)].name,
+                                         points + "[k]") +
+                           ";");
+        outputs_.push_back("    }");
+        stack_ += plan.resolution;
+      }
+    }
+  }
+
   void write_output(std::size_t o) {
     const OutputVariable& out = m_.outputs[o];
     const OutputPlan& plan = plans_[o];
@@ -1181,6 +1297,35 @@ class Writer {
         L_.push_back("  value = " + a + " ? NAN : " + fallback + ";  /* an infinite range: NaN */");
         break;
       case OutputKind::Weighted:
+        if (plan.deferred) {
+          // fuzzylite's WeightedAverage/WeightedSum over the activations in order, each term's
+          // value computed now (a Function term reads the outputs as they are at this point).
+          const bool average = out.defuzzifier->kind != DefuzzifierKind::WeightedSum;
+          const std::string n = std::to_string(o);
+          L_.push_back("  if (" + a + ") {");
+          L_.push_back("    " + T() + " ws = " + L(0.0) + (average ? ", ww = " + L(0.0) : std::string()) + ", w, z;");
+          L_.push_back("    int k;");
+          L_.push_back("    for (k = 0; k < n" + n + "; ++k) {");
+          L_.push_back("      w = g" + n + "[k];");
+          L_.push_back("      switch (l" + n + "[k]) {");
+          for (std::size_t s = 0; s < plan.slots.size(); ++s) {
+            L_.push_back("        case " + std::to_string(s) + ":");
+            L_.push_back("          z = " + weighted_value(o, plan.slots[s].term, "w") + ";");
+            L_.push_back("          break;");
+          }
+          L_.push_back("        default:");
+          L_.push_back("          z = " + L(0.0) + ";");
+          L_.push_back("          break;");
+          L_.push_back("      }");
+          L_.push_back("      ws += w * z;");
+          if (average) L_.push_back("      ww += w;");
+          L_.push_back("    }");
+          L_.push_back("    value = " + std::string(average ? "ws / ww" : "ws") + ";");
+          L_.push_back("  } else {");
+          L_.push_back("    value = " + fallback + ";");
+          L_.push_back("  }");
+          break;
+        }
         L_.push_back("  if (" + a + ")");
         L_.push_back("    value = " +
                      (out.defuzzifier->kind == DefuzzifierKind::WeightedSum
@@ -1200,6 +1345,7 @@ class Writer {
                          value_of(out.terms[static_cast<std::size_t>(t)].shape) + ";");
             ++stack_;
           }
+        write_function_rows(o);
         {
           std::vector<std::string> saved;
           saved.swap(outputs_);
@@ -1219,6 +1365,8 @@ class Writer {
                    ");");
     if (out.lock_previous) L_.push_back("  if (isfinite(value)) state->previous[" + index + "] = value;");
     L_.push_back("  outputs[" + index + "] = value;");
+    if (reads_outputs_) uses_state_ = true;
+    if (reads_outputs_) L_.push_back("  state->last[" + index + "] = value;");
     L_.push_back("}");
   }
 
@@ -1236,6 +1384,9 @@ class Writer {
   std::set<std::string> kernels_;
   bool uses_d_ = false, uses_t_ = false, uses_v_ = false, uses_f_ = false, uses_state_ = false;
   bool uses_nan_free_ = false;
+  bool reads_outputs_ = false;  // some Function term of the model reads outputs (set by run())
+  std::set<fuzzy::FunctionOp> function_ops_;
+  std::map<std::string, std::pair<std::string, FunctionC>> functions_;
   std::vector<std::string> value_names_;  // every membership and hedged value (m<k>, h<k>)
   std::size_t stack_ = 0;
 };

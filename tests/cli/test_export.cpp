@@ -4,6 +4,7 @@
 // usage errors, with nothing left behind.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -69,6 +70,47 @@ TEST_CASE("export c: the paper's navigator compiles as strict C99 and agrees wit
   }
 }
 
+// fuzzylite's approximation example: Function terms over an input (sin(inputX)/inputX) and over
+// outputs declared before (fabs(outputFx-trueFx)), which `eval` (a fresh engine) and
+// NAME_evaluate (a fresh state) evaluate alike.
+TEST_CASE("export c: Function terms over inputs and outputs agree with eval", "[export]") {
+  const auto dir = fresh_directory("export", "function");
+  const std::string file = "tests/corpus/fll/fuzzylite_ts_approximation.fll";
+  const auto r = run_fuzzynav({"export", "c", file, "-o", dir.string(), "--name", "approx"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  {
+    std::ofstream driver(dir / "main.c");
+    driver << "#include <stdio.h>\n#include \"approx.h\"\n"
+              "int main(void)\n{\n  const double in[APPROX_INPUT_COUNT] = {3.7};\n"
+              "  double out[APPROX_OUTPUT_COUNT];\n  int s = approx_evaluate(in, out);\n"
+              "  printf(\"outputFx = %.17g\\ntrueFx = %.17g\\ndiffFx = %.17g\\n\", out[0], out[1], out[2]);\n"
+              "  return s;\n}\n";
+  }
+  const std::string cc = std::system("command -v gcc >/dev/null 2>&1") == 0 ? "gcc" : "cc";
+  const std::string build = cc + " -std=c99 -pedantic -Wall -Wextra -Werror -O1 -o " +
+                            (dir / "approx").string() + " " + (dir / "main.c").string() + " " +
+                            (dir / "approx.c").string() + " -lm > " + (dir / "cc.log").string() + " 2>&1";
+  if (std::system(build.c_str()) != 0) {
+    std::ifstream log(dir / "cc.log");
+    std::stringstream text;
+    text << log.rdbuf();
+    FAIL(build << "\n" << text.str());
+  }
+  REQUIRE(std::system(((dir / "approx").string() + " > " + (dir / "c.txt").string()).c_str()) == 0);
+  std::ifstream c_out(dir / "c.txt");
+  std::stringstream c_text;
+  c_text << c_out.rdbuf();
+  const auto eval = run_fuzzynav({"eval", file, "inputX=3.7"});
+  REQUIRE(eval.exit_code == 0);
+  for (const char* name : {"outputFx", "trueFx", "diffFx"}) {
+    const double c = output_of(c_text.str(), name), engine = output_of(eval.out, name);
+    INFO(name << ": C " << c << ", eval " << engine);
+    CHECK(std::isfinite(engine));
+    CHECK(std::abs(c - engine) <= 1e-12 * std::max(1.0, std::abs(engine)));  // issue 17's bound
+  }
+}
+
 TEST_CASE("export c: --name, --float, the default name from the stem", "[export]") {
   const auto dir = fresh_directory("export", "names");
   auto r = run_fuzzynav(
@@ -86,11 +128,12 @@ TEST_CASE("export c: --name, --float, the default name from the stem", "[export]
 
 TEST_CASE("export c: refusals and usage errors leave no file", "[export]") {
   const auto dir = fresh_directory("export", "refused");
-  // A Function term: invalid input for the exporter (1), named.
-  auto r =
-      run_fuzzynav({"export", "c", "tests/corpus/fll/fuzzylite_ts_approximation.fll", "-o", dir.string()});
+  // Chained inference: invalid input for the exporter (1), the rule named.
+  auto r = run_fuzzynav(
+      {"export", "c", "tests/corpus/fll/fuzzylite_mamdani_SimpleDimmerChained.fll", "-o", dir.string()});
   CHECK(r.exit_code == 1);
-  CHECK(r.err.find("Function term") != std::string::npos);
+  CHECK(r.err.find("chained inference") != std::string::npos);
+  CHECK(r.err.find("rule block") != std::string::npos);
   // A name C cannot use, an unknown language, no output directory: usage errors (2).
   r = run_fuzzynav({"export", "c", "rulebases/rodic_mester.fll", "-o", dir.string(), "--name", "int"});
   CHECK(r.exit_code == 2);

@@ -67,18 +67,20 @@ fz::EngineModel as_matlab(fz::EngineModel model, Rng& rng) {
 
 }  // namespace
 
-std::vector<Case> random_cases(std::size_t count, std::uint64_t seed, bool matlab) {
+std::vector<Case> random_cases(std::size_t count, std::uint64_t seed, bool matlab, bool functions) {
   Rng rng(seed);
   std::vector<Case> cases;
+  RandomEngineOptions options;
+  options.functions = functions && !matlab;
   while (cases.size() < count) {
-    fz::EngineModel model = random_engine(rng);
+    fz::EngineModel model = random_engine(rng, options);
     if (matlab) model = as_matlab(std::move(model), rng);
     try {
       (void)fz::compile(model);
     } catch (const fz::CompileError&) {
       continue;  // (the fuzzylite generator's engines all compile; a derived MATLAB one may not)
     }
-    Case c{std::string(matlab ? "random MATLAB engine #" : "random engine #") + std::to_string(cases.size()) +
+    Case c{std::string(matlab ? "random MATLAB engine #" : options.functions ? "random Function engine #" : "random engine #") + std::to_string(cases.size()) +
                " (seed " + std::to_string(seed) + ")",
            std::move(model),
            {}};

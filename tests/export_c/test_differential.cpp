@@ -58,18 +58,23 @@ constexpr std::uint64_t kDefaultEngines = 100;
 // The corpus: every file, the random fuzzylite engines, the random MATLAB ones. The C compile
 // is what costs (gcc -O2: ~70 ms per random engine, so the default keeps this test near 10 s);
 // a wider sweep goes through FUZZYNAV_EXPORT_ENGINES.
-// Whether the model uses what export c refuses (Function terms, chained inference).
+// Whether the model uses what export c refuses (docs/export-c.md, "Not supported"): chained
+// inference (an output variable in an antecedent). Function terms are exported.
 bool unsupported(const fz::EngineModel& model) {
+  for (const fz::RuleBlock& block : model.rule_blocks)
+    for (const fz::Rule& rule : block.rules)
+      for (const fz::Proposition& p : rule.propositions)
+        if (p.kind == fz::VariableKind::Output) return true;
+  return false;
+}
+
+bool has_function(const fz::EngineModel& model) {
   for (const fz::InputVariable& in : model.inputs)
     for (const fz::Term& term : in.terms)
       if (std::holds_alternative<fz::Function>(term.shape)) return true;
   for (const fz::OutputVariable& out : model.outputs)
     for (const fz::Term& term : out.terms)
       if (std::holds_alternative<fz::Function>(term.shape)) return true;
-  for (const fz::RuleBlock& block : model.rule_blocks)
-    for (const fz::Rule& rule : block.rules)
-      for (const fz::Proposition& p : rule.propositions)
-        if (p.kind == fz::VariableKind::Output) return true;
   return false;
 }
 
@@ -99,11 +104,20 @@ std::vector<Case> corpus(std::uint64_t seed_offset) {
   const std::uint64_t engines = env_or("FUZZYNAV_EXPORT_ENGINES", kDefaultEngines);
   std::size_t refused = 0;
   std::vector<Case> cases = exportable(file_cases(200, seed), refused);
-  WARN("export c: " << cases.size() << " files exported, " << refused
-                    << " refused (Function terms or chained inference)");
+  std::size_t functions = 0;
+  for (const Case& c : cases) functions += has_function(c.model);
+  WARN("export c: " << cases.size() << " files exported (" << functions << " with Function terms), "
+                    << refused << " refused (chained inference)");
   CHECK(cases.size() > 100);  // rulebases/, tests/dsl/data, tests/corpus: most files are exported
+  CHECK(functions > 0);       // the corpus's Function-term files are exported, not refused
   for (Case& c : random_cases(engines, seed, false)) cases.push_back(std::move(c));
   for (Case& c : random_cases(engines / 3, seed + 1, true)) cases.push_back(std::move(c));
+  // Random Function terms over x, the inputs and the outputs (every operator and function).
+  std::size_t function_refused = 0;
+  const std::vector<Case> random_functions =
+      exportable(random_cases(engines / 3, seed + 2, false, true), function_refused);
+  CHECK(function_refused == 0);
+  for (const Case& c : random_functions) cases.push_back(c);
   return cases;
 }
 
@@ -193,7 +207,7 @@ TEST_CASE("export c: the corpus built with clang agrees with the engine", "[expo
   differential("clang");
 }
 
-TEST_CASE("export c: Function terms and chained inference are refused by name", "[export_c]") {
+TEST_CASE("export c: Function terms are exported, chained inference is refused by name", "[export_c]") {
   Rng rng(99);
   int functions = 0, chained = 0;
   for (int k = 0; k < 60; ++k) {
@@ -205,20 +219,19 @@ TEST_CASE("export c: Function terms and chained inference are refused by name", 
     options.name = "refused";
     if (!unsupported(model)) {
       CHECK_NOTHROW(fuzzynav::export_c::generate(model, options));
+      functions += has_function(model);
       continue;
     }
     try {
       (void)fuzzynav::export_c::generate(model, options);
-      FAIL("exported a model with Function terms or chained inference");
+      FAIL("exported a model with chained inference");
     } catch (const fuzzynav::export_c::ExportError& e) {
-      const std::string what = e.what();
-      const bool function = what.find("Function term") != std::string::npos;
-      const bool chain = what.find("chained inference") != std::string::npos;
-      CHECK((function || chain));
-      functions += function;
-      chained += chain;
+      CHECK(std::string(e.what()).find("chained inference") != std::string::npos);
+      ++chained;
     }
   }
+  WARN("random engines: " << functions << " with Function terms exported, " << chained
+                          << " with chained inference refused");
   CHECK(functions > 5);
   CHECK(chained > 5);
 }
