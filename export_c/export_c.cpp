@@ -90,25 +90,6 @@ std::string c_identifier(std::string_view text) {
   return name;
 }
 
-namespace {
-
-// What the engine evaluates but the exporter does not write yet (docs/export-c.md, "Not
-// supported"): chained inference (antecedents over outputs).
-// Refused with the variable, term or rule named, rather than exported wrongly.
-void refuse_unsupported(const fuzzy::EngineModel& model) {
-  for (const fuzzy::RuleBlock& block : model.rule_blocks)
-    for (std::size_t r = 0; r < block.rules.size(); ++r)
-      for (const fuzzy::Proposition& p : block.rules[r].propositions)
-        if (p.kind == fuzzy::VariableKind::Output)
-          throw ExportError("rule block '" + block.name + "', rule " + std::to_string(r + 1) + " (" +
-                            block.rules[r].text + "): its antecedent tests the output '" +
-                            model.outputs[static_cast<std::size_t>(p.variable)].name +
-                            "' (chained inference); export c does not write chained inference yet "
-                            "(docs/export-c.md, \"Not supported\")");
-}
-
-}  // namespace
-
 CFiles generate(const fuzzy::EngineModel& model, const Options& options) {
   if (!is_c_identifier(options.name))
     throw ExportError(
@@ -119,7 +100,6 @@ CFiles generate(const fuzzy::EngineModel& model, const Options& options) {
     throw ExportError(std::string("the rulebase has no ") + (model.inputs.empty() ? "input" : "output") +
                       " variables: its C function would need an array of length 0, which C does not have");
   (void)fuzzy::compile(model);  // what the engine refuses (CompileError) is not exported either
-  refuse_unsupported(model);
 
   const detail::Scalar scalar{options.precision == Precision::Float};
   detail::Helpers helpers(options.name);

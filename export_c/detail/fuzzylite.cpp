@@ -194,6 +194,7 @@ class Writer {
         if (const auto* f = std::get_if<Function>(&term.shape)) reads_outputs_ = reads_outputs_ || fuzzy::reads_outputs(f->program);
     plan_outputs();
     write_accumulators();
+    find_chained();
     for (std::size_t b = 0, first_rule = 0; b < m_.rule_blocks.size(); ++b) {
       if (m_.rule_blocks[b].enabled) write_block(b, first_rule);
       first_rule += m_.rule_blocks[b].rules.size();
@@ -349,8 +350,47 @@ class Writer {
     return value;
   }
 
+  // Chained inference: `Power is HIGH` reads the degree to which the rules so far activated HIGH
+  // (docs/engine.md): r<o>_<t>, the running fold of those activations, which trigger() updates.
+  std::string chained_var(std::size_t o, std::int32_t t) const {
+    return "r" + std::to_string(o) + "_" + std::to_string(t);
+  }
+
+  std::string output_proposition(const Proposition& p) {
+    const auto o = static_cast<std::size_t>(p.variable);
+    const bool any = p.term == kNoTerm || (!p.hedges.empty() && p.hedges.back() == Hedge::Any);
+    if (!m_.outputs[o].enabled) return L(0.0);  // a disabled output reads 0
+    if (any) {
+      double value = 1.0;
+      const std::size_t n = p.hedges.size() - (!p.hedges.empty() && p.hedges.back() == Hedge::Any ? 1 : 0);
+      for (std::size_t k = n; k-- > 0;) value = fuzzy::hedge(p.hedges[k], value);
+      return L(value);
+    }
+    return apply_hedges(p.hedges, chained_var(o, p.term));
+  }
+
+  // The (output, term) pairs some proposition reads (chained inference).
+  void find_chained() {
+    for (const RuleBlock& block : m_.rule_blocks)
+      for (const Rule& rule : block.rules)
+        for (const Proposition& p : rule.propositions) {
+          if (p.kind != VariableKind::Output || p.term == kNoTerm) continue;
+          if (!p.hedges.empty() && p.hedges.back() == Hedge::Any) continue;
+          const auto o = static_cast<std::size_t>(p.variable);
+          if (m_.outputs[o].enabled) chained_.insert({o, p.term});
+        }
+    for (const auto& [o, t] : chained_) {
+      accumulators_.push_back(T() + " " + chained_var(o, t) + " = " + L(0.0) + ";  /* chained: " +
+                              comment_text(m_.outputs[o].name) + " is " +
+                              comment_text(m_.outputs[o].terms[static_cast<std::size_t>(t)].name) + " so far */");
+      accumulators_.push_back("(void)" + chained_var(o, t) + ";");
+      ++stack_;
+    }
+  }
+
   // What a proposition of an antecedent reads: a variable or a constant.
   std::string proposition(const Proposition& p) {
+    if (p.kind == VariableKind::Output) return output_proposition(p);
     const InputVariable& in = m_.inputs[static_cast<std::size_t>(p.variable)];
     const bool any = p.term == kNoTerm || (!p.hedges.empty() && p.hedges.back() == Hedge::Any);
     if (!in.enabled) return L(0.0);  // fuzzylite: 0 over a disabled variable, hedges or not
@@ -396,7 +436,9 @@ class Writer {
     bool operators = false;
     for (const AntecedentNode& node : rule.antecedent) {
       if (node.kind == AntecedentNode::Kind::Proposition) {
-        const std::string value = proposition(rule.propositions[static_cast<std::size_t>(node.proposition)]);
+        const Proposition& p = rule.propositions[static_cast<std::size_t>(node.proposition)];
+        if (p.kind == VariableKind::Output) plain = false;  // an activation degree may be NaN
+        const std::string value = proposition(p);
         stack.push_back({value, value, 0});
         continue;
       }
@@ -621,7 +663,7 @@ class Writer {
     const TermShape& shape = out.terms[static_cast<std::size_t>(t)].shape;
     if (std::holds_alternative<Constant>(shape) || std::holds_alternative<Linear>(shape))
       return value_of(shape);
-    if (const auto* function = std::get_if<Function>(&shape)) {
+    if (std::holds_alternative<Function>(shape)) {
       // TakagiSugeno and Tsukamoto alike: a Function is evaluated at the degree (docs/engine.md).
       return function_call(shape, "out" + std::to_string(o) + "_" + std::to_string(t),
                            "output " + out.name + ", term " + out.terms[static_cast<std::size_t>(t)].name, w);
@@ -726,6 +768,12 @@ class Writer {
       const auto o = static_cast<std::size_t>(p.variable);
       if (!m_.outputs[o].enabled) continue;  // skipped, hedges included
       if (!p.hedges.empty()) lines.push_back(indent + "t = " + apply_hedges(p.hedges, "t") + ";");
+      if (chained_.count({o, p.term})) {
+        // fuzzylite's Aggregated::activationDegree: the aggregation folded from 0, or the sum.
+        const std::string r = chained_var(o, p.term);
+        const auto& aggregation = m_.outputs[o].aggregation;
+        lines.push_back(indent + r + " = " + (aggregation ? call(h_, snorm_helper(*aggregation), r, "t") : r + " + t") + ";");
+      }
       const OutputPlan& plan = plans_[o];
       for (std::size_t s = 0; s < plan.slots.size(); ++s)
         if (plan.slots[s].block == b && plan.slots[s].rule == global_rule && plan.slots[s].consequent == c)
@@ -741,6 +789,7 @@ class Writer {
     for (const Proposition& p : rule.consequents) {
       const auto o = static_cast<std::size_t>(p.variable);
       if (!m_.outputs[o].enabled) continue;
+      if (chained_.count({o, p.term})) return false;  // a later rule reads what it activates
       const OutputPlan& plan = plans_[o];
       const bool flat = plan.kind == OutputKind::Combined || plan.kind == OutputKind::NoRange ||
                         (plan.kind == OutputKind::General && !plan.dynamic_order);
@@ -1386,6 +1435,7 @@ class Writer {
   bool uses_nan_free_ = false;
   bool reads_outputs_ = false;  // some Function term of the model reads outputs (set by run())
   std::set<fuzzy::FunctionOp> function_ops_;
+  std::set<std::pair<std::size_t, std::int32_t>> chained_;  // (output, term) pairs antecedents read
   std::map<std::string, std::pair<std::string, FunctionC>> functions_;
   std::vector<std::string> value_names_;  // every membership and hedged value (m<k>, h<k>)
   std::size_t stack_ = 0;

@@ -128,12 +128,13 @@ TEST_CASE("export c: --name, --float, the default name from the stem", "[export]
 
 TEST_CASE("export c: refusals and usage errors leave no file", "[export]") {
   const auto dir = fresh_directory("export", "refused");
-  // Chained inference: invalid input for the exporter (1), the rule named.
-  auto r = run_fuzzynav(
-      {"export", "c", "tests/corpus/fll/fuzzylite_mamdani_SimpleDimmerChained.fll", "-o", dir.string()});
-  CHECK(r.exit_code == 1);
-  CHECK(r.err.find("chained inference") != std::string::npos);
-  CHECK(r.err.find("rule block") != std::string::npos);
+  // Chained inference is exported (the differential test compares it with the engine); the
+  // refusals below leave nothing in `dir`, so it goes elsewhere.
+  const auto chained_dir = fresh_directory("export", "chained");
+  auto r = run_fuzzynav({"export", "c", "tests/corpus/fll/fuzzylite_mamdani_SimpleDimmerChained.fll", "-o",
+                         chained_dir.string()});
+  CHECK(r.exit_code == 0);
+  CHECK(std::filesystem::exists(chained_dir / "fuzzylite_mamdani_SimpleDimmerChained.c"));
   // A name C cannot use, an unknown language, no output directory: usage errors (2).
   r = run_fuzzynav({"export", "c", "rulebases/rodic_mester.fll", "-o", dir.string(), "--name", "int"});
   CHECK(r.exit_code == 2);

@@ -67,11 +67,13 @@ fz::EngineModel as_matlab(fz::EngineModel model, Rng& rng) {
 
 }  // namespace
 
-std::vector<Case> random_cases(std::size_t count, std::uint64_t seed, bool matlab, bool functions) {
+std::vector<Case> random_cases(std::size_t count, std::uint64_t seed, bool matlab, bool functions,
+                               bool chained) {
   Rng rng(seed);
   std::vector<Case> cases;
   RandomEngineOptions options;
   options.functions = functions && !matlab;
+  options.chained = chained && !matlab;
   while (cases.size() < count) {
     fz::EngineModel model = random_engine(rng, options);
     if (matlab) model = as_matlab(std::move(model), rng);
@@ -80,7 +82,7 @@ std::vector<Case> random_cases(std::size_t count, std::uint64_t seed, bool matla
     } catch (const fz::CompileError&) {
       continue;  // (the fuzzylite generator's engines all compile; a derived MATLAB one may not)
     }
-    Case c{std::string(matlab ? "random MATLAB engine #" : options.functions ? "random Function engine #" : "random engine #") + std::to_string(cases.size()) +
+    Case c{std::string(matlab ? "random MATLAB engine #" : options.functions ? (options.chained ? "random Function+chained engine #" : "random Function engine #") : options.chained ? "random chained engine #" : "random engine #") + std::to_string(cases.size()) +
                " (seed " + std::to_string(seed) + ")",
            std::move(model),
            {}};

@@ -30,7 +30,9 @@ std::vector<Case> file_cases(std::size_t rows, std::uint64_t seed);
 
 // `count` random engines with 12 input vectors each; `matlab` derives MATLAB-semantics models;
 // `functions`: with Function terms (over x, the inputs and the outputs: fuzzylite semantics).
-std::vector<Case> random_cases(std::size_t count, std::uint64_t seed, bool matlab, bool functions = false);
+// `chained`: with output variables in antecedents (fuzzylite's chained inference).
+std::vector<Case> random_cases(std::size_t count, std::uint64_t seed, bool matlab, bool functions = false,
+                               bool chained = false);
 
 // What the exported code of every case printed, per case and row: the status and the outputs.
 struct CRun {

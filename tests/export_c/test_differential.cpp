@@ -58,9 +58,8 @@ constexpr std::uint64_t kDefaultEngines = 100;
 // The corpus: every file, the random fuzzylite engines, the random MATLAB ones. The C compile
 // is what costs (gcc -O2: ~70 ms per random engine, so the default keeps this test near 10 s);
 // a wider sweep goes through FUZZYNAV_EXPORT_ENGINES.
-// Whether the model uses what export c refuses (docs/export-c.md, "Not supported"): chained
-// inference (an output variable in an antecedent). Function terms are exported.
-bool unsupported(const fz::EngineModel& model) {
+// Whether the model reads an output in an antecedent (chained inference).
+bool chained(const fz::EngineModel& model) {
   for (const fz::RuleBlock& block : model.rule_blocks)
     for (const fz::Rule& rule : block.rules)
       for (const fz::Proposition& p : rule.propositions)
@@ -78,8 +77,8 @@ bool has_function(const fz::EngineModel& model) {
   return false;
 }
 
-// The file cases the exporter writes; those it refuses must be exactly the unsupported ones,
-// refused with ExportError (not a crash, not wrong code).
+// The file cases, each of which the exporter must write: it supports everything the engine
+// does (Function terms, chained inference included); a refusal (ExportError) fails the test.
 std::vector<Case> exportable(std::vector<Case> cases, std::size_t& refused) {
   std::vector<Case> kept;
   for (Case& c : cases) {
@@ -88,12 +87,10 @@ std::vector<Case> exportable(std::vector<Case> cases, std::size_t& refused) {
     try {
       (void)fuzzynav::export_c::generate(c.model, options);
     } catch (const fuzzynav::export_c::ExportError& e) {
-      INFO(c.label << ": " << e.what());
-      CHECK(unsupported(c.model));
+      FAIL_CHECK(c.label << ": refused: " << e.what());
       ++refused;
       continue;
     }
-    CHECK_FALSE(unsupported(c.model));
     kept.push_back(std::move(c));
   }
   return kept;
@@ -104,20 +101,24 @@ std::vector<Case> corpus(std::uint64_t seed_offset) {
   const std::uint64_t engines = env_or("FUZZYNAV_EXPORT_ENGINES", kDefaultEngines);
   std::size_t refused = 0;
   std::vector<Case> cases = exportable(file_cases(200, seed), refused);
-  std::size_t functions = 0;
-  for (const Case& c : cases) functions += has_function(c.model);
-  WARN("export c: " << cases.size() << " files exported (" << functions << " with Function terms), "
-                    << refused << " refused (chained inference)");
+  std::size_t functions = 0, chains = 0;
+  for (const Case& c : cases) {
+    functions += has_function(c.model);
+    chains += chained(c.model);
+  }
+  WARN("export c: " << cases.size() << " files exported (" << functions << " with Function terms, " << chains
+                    << " with chained inference), " << refused << " refused");
+  CHECK(refused == 0);
   CHECK(cases.size() > 100);  // rulebases/, tests/dsl/data, tests/corpus: most files are exported
   CHECK(functions > 0);       // the corpus's Function-term files are exported, not refused
+  CHECK(chains > 0);          // and its chained ones
   for (Case& c : random_cases(engines, seed, false)) cases.push_back(std::move(c));
   for (Case& c : random_cases(engines / 3, seed + 1, true)) cases.push_back(std::move(c));
-  // Random Function terms over x, the inputs and the outputs (every operator and function).
-  std::size_t function_refused = 0;
-  const std::vector<Case> random_functions =
-      exportable(random_cases(engines / 3, seed + 2, false, true), function_refused);
-  CHECK(function_refused == 0);
-  for (const Case& c : random_functions) cases.push_back(c);
+  // Random Function terms over x, the inputs and the outputs (every operator and function), and
+  // random chained inference (30 % of the propositions over outputs), alone and together.
+  for (Case& c : random_cases(engines / 3, seed + 2, false, true)) cases.push_back(std::move(c));
+  for (Case& c : random_cases(engines / 3, seed + 3, false, false, true)) cases.push_back(std::move(c));
+  for (Case& c : random_cases(engines / 5, seed + 4, false, true, true)) cases.push_back(std::move(c));
   return cases;
 }
 
@@ -207,33 +208,25 @@ TEST_CASE("export c: the corpus built with clang agrees with the engine", "[expo
   differential("clang");
 }
 
-TEST_CASE("export c: Function terms are exported, chained inference is refused by name", "[export_c]") {
+TEST_CASE("export c: Function terms and chained inference are exported", "[export_c]") {
   Rng rng(99);
-  int functions = 0, chained = 0;
+  int functions = 0, chains = 0;
   for (int k = 0; k < 60; ++k) {
     RandomEngineOptions random;
-    random.functions = k % 2 == 0;
-    random.chained = k % 2 == 1;
+    random.functions = k % 3 != 1;
+    random.chained = k % 3 != 0;
     const fz::EngineModel model = random_engine(rng, random);
     fuzzynav::export_c::Options options;
-    options.name = "refused";
-    if (!unsupported(model)) {
-      CHECK_NOTHROW(fuzzynav::export_c::generate(model, options));
-      functions += has_function(model);
-      continue;
-    }
-    try {
-      (void)fuzzynav::export_c::generate(model, options);
-      FAIL("exported a model with chained inference");
-    } catch (const fuzzynav::export_c::ExportError& e) {
-      CHECK(std::string(e.what()).find("chained inference") != std::string::npos);
-      ++chained;
-    }
+    options.name = "chained";
+    fuzzynav::export_c::CFiles files;
+    REQUIRE_NOTHROW(files = fuzzynav::export_c::generate(model, options));
+    // A proposition over an output reads a running activation degree r<o>_<t>.
+    if (chained(model)) CHECK(files.source.find("chained: ") != std::string::npos);
+    functions += has_function(model);
+    chains += chained(model);
   }
-  WARN("random engines: " << functions << " with Function terms exported, " << chained
-                          << " with chained inference refused");
   CHECK(functions > 5);
-  CHECK(chained > 5);
+  CHECK(chains > 5);
 }
 
 // --float: the files of the corpus in single precision against the engine (double). Float
