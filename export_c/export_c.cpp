@@ -192,7 +192,9 @@ CFiles generate(const fuzzy::EngineModel& model, const Options& options) {
   h += " * output (NaN where the engine gives NaN). Returns 0, or 1 when an input is NaN (the outputs\n";
   h += " * are then what the engine computes for it). Each call starts from a fresh state (no\n";
   h += " * history, as `fuzzynav eval` from a freshly loaded engine: no lock-previous value" +
-       std::string(evaluation.keeps_outputs ? ", and the\n * outputs' previous values that Function terms read are NaN" : "") +
+       std::string(evaluation.keeps_outputs
+                       ? ", and the\n * outputs' previous values that Function terms read are NaN"
+                       : "") +
        "; use " + name + "_evaluate_state for a time series). */\n";
   h += "int " + name + "_evaluate(const double inputs[" + in_count + "], double outputs[" + out_count +
        "]);\n\n";

@@ -20,7 +20,8 @@ using fuzzy::FunctionStep;
 std::string prefixed(std::string_view text, const std::string& prefix) {
   std::string out;
   for (std::size_t i = 0; i < text.size(); ++i) {
-    const bool word_start = i == 0 || !(std::isalnum(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '_');
+    const bool word_start =
+        i == 0 || !(std::isalnum(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '_');
     if (word_start && text.substr(i, 3) == "fl_") out += prefix + "_";
     out += text[i];
   }

@@ -84,7 +84,7 @@ struct OutputPlan {
   OutputKind kind = OutputKind::Default;
   std::vector<Slot> slots;          // in static program order
   bool dynamic_order = false;       // a Highest/Lowest block feeds it: activations in a list
-  bool deferred = false;  // Weighted, with a Function term over outputs: summed at defuzzification
+  bool deferred = false;            // Weighted, with a Function term over outputs: summed at defuzzification
   std::set<std::int32_t> terms;     // terms some slot activates
   TNorm combined = TNorm::Minimum;  // Combined
   std::size_t resolution = 0;       // integral
@@ -106,7 +106,8 @@ std::string centroid_kernel(const std::string& name, bool product, const Scalar&
   const bool f = s.single;
   const std::string sfx = f ? "_ps" : "_pd";
   const auto clip = [&](const std::string& pre, const std::string& row, const std::string& d) {
-    return product ? pre + "mul" + sfx + "(" + d + ", " + row + ")" : pre + "min" + sfx + "(" + row + ", " + d + ")";
+    return product ? pre + "mul" + sfx + "(" + d + ", " + row + ")"
+                   : pre + "min" + sfx + "(" + row + ", " + d + ")";
   };
   // The engine's kernel: blocks of 4 registers of samples, the activated terms' clipped rows
   // folded into them by max, then the two sums; a tail of one register at a time.
@@ -124,14 +125,15 @@ std::string centroid_kernel(const std::string& name, bool product, const Scalar&
     t += "      const " + V + " e = " + pre + "set1" + sfx + "(degrees[k]);\n";
     for (int q = 0; q < 4; ++q) {
       const std::string off = q == 0 ? "r" : "r + " + std::to_string(q * lanes), qs = std::to_string(q);
-      t += "      v" + qs + " = " + pre + "max" + sfx + "(" + clip(pre, pre + "loadu" + sfx + "(" + off + ")", "e") +
-           ", v" + qs + ");\n";
+      t += "      v" + qs + " = " + pre + "max" + sfx + "(" +
+           clip(pre, pre + "loadu" + sfx + "(" + off + ")", "e") + ", v" + qs + ");\n";
     }
     t += "    }\n";
     for (int q = 0; q < 4; ++q) {
-      const std::string qs = std::to_string(q), off = q == 0 ? "x + c" : "x + c + " + std::to_string(q * lanes);
-      t += "    n" + qs + " = " + pre + "add" + sfx + "(n" + qs + ", " + pre + "mul" + sfx + "(v" + qs + ", " + pre +
-           "loadu" + sfx + "(" + off + ")));\n";
+      const std::string qs = std::to_string(q),
+                        off = q == 0 ? "x + c" : "x + c + " + std::to_string(q * lanes);
+      t += "    n" + qs + " = " + pre + "add" + sfx + "(n" + qs + ", " + pre + "mul" + sfx + "(v" + qs +
+           ", " + pre + "loadu" + sfx + "(" + off + ")));\n";
       t += "    d" + qs + " = " + pre + "add" + sfx + "(d" + qs + ", v" + qs + ");\n";
     }
     t += "  }\n";
@@ -140,12 +142,13 @@ std::string centroid_kernel(const std::string& name, bool product, const Scalar&
     t += "    for (k = 0; k < count; ++k)\n";
     t += "      v0 = " + pre + "max" + sfx + "(" +
          clip(pre, pre + "loadu" + sfx + "(rows[k] + c)", pre + "set1" + sfx + "(degrees[k])") + ", v0);\n";
-    t += "    n0 = " + pre + "add" + sfx + "(n0, " + pre + "mul" + sfx + "(v0, " + pre + "loadu" + sfx + "(x + c)));\n";
+    t += "    n0 = " + pre + "add" + sfx + "(n0, " + pre + "mul" + sfx + "(v0, " + pre + "loadu" + sfx +
+         "(x + c)));\n";
     t += "    d0 = " + pre + "add" + sfx + "(d0, v0);\n";
     t += "  }\n";
     const auto sum = [&](const std::string& v) {
-      return pre + "add" + sfx + "(" + pre + "add" + sfx + "(" + v + "0, " + v + "1), " + pre + "add" + sfx + "(" + v +
-             "2, " + v + "3))";
+      return pre + "add" + sfx + "(" + pre + "add" + sfx + "(" + v + "0, " + v + "1), " + pre + "add" + sfx +
+             "(" + v + "2, " + v + "3))";
     };
     t += "  " + pre + "storeu" + sfx + "(n, " + sum("n") + ");\n";
     t += "  " + pre + "storeu" + sfx + "(d, " + sum("d") + ");\n";
@@ -155,8 +158,8 @@ std::string centroid_kernel(const std::string& name, bool product, const Scalar&
   };
   // The SSE2 version (every x86-64 compiler), an AVX version where the compiler targets AVX or
   // (GCC, Clang) can build one function for it, and a dispatcher.
-  const std::string args = "(const " + T + " *const *rows, const " + T + " *degrees, int count, int padded, const " + T +
-                           " *x)";
+  const std::string args =
+      "(const " + T + " *const *rows, const " + T + " *degrees, int count, int padded, const " + T + " *x)";
   const std::string sse2 = name + "_sse2", avx = name + "_avx";
   std::string t = "/* The Centroid of an output whose activations combine per term (Maximum aggregation of\n";
   t += std::string(" * ") + (product ? "AlgebraicProduct" : "Minimum") + " implications): y = max(0, max_k " +
@@ -165,10 +168,12 @@ std::string centroid_kernel(const std::string& name, bool product, const Scalar&
   t += " * partial sums. Without SSE2 the evaluate function has its own plain loop instead. */\n";
   t += "#if defined(" + h.macro("SSE2") + ")\n";
   t += "#if !defined(" + h.macro("AVX") + ")\n";
-  t += "static " + T + " " + sse2 + args + "\n{\n" + simd(f ? "__m128" : "__m128d", "_mm_", f ? 4 : 2) + "}\n#endif\n\n";
+  t += "static " + T + " " + sse2 + args + "\n{\n" + simd(f ? "__m128" : "__m128d", "_mm_", f ? 4 : 2) +
+       "}\n#endif\n\n";
   t += "#if defined(" + h.macro("AVX") + ") || defined(" + h.macro("AVX_AT_RUN_TIME") + ")\n";
   t += "#if defined(" + h.macro("AVX_AT_RUN_TIME") + ")\n__attribute__((target(\"avx\")))\n#endif\n";
-  t += "static " + T + " " + avx + args + "\n{\n" + simd(f ? "__m256" : "__m256d", "_mm256_", f ? 8 : 4) + "}\n";
+  t += "static " + T + " " + avx + args + "\n{\n" + simd(f ? "__m256" : "__m256d", "_mm256_", f ? 8 : 4) +
+       "}\n";
   t += "#endif\n\n";
   t += "static " + T + " " + name + args + "\n{\n";
   t += "#if defined(" + h.macro("AVX") + ")\n";
@@ -191,7 +196,8 @@ class Writer {
   Evaluation run() {
     for (const auto* terms : all_terms())
       for (const Term& term : *terms)
-        if (const auto* f = std::get_if<Function>(&term.shape)) reads_outputs_ = reads_outputs_ || fuzzy::reads_outputs(f->program);
+        if (const auto* f = std::get_if<Function>(&term.shape))
+          reads_outputs_ = reads_outputs_ || fuzzy::reads_outputs(f->program);
     plan_outputs();
     write_accumulators();
     find_chained();
@@ -204,14 +210,16 @@ class Writer {
     Evaluation e;
     if (!kernels_.empty()) {
       const std::string portable = h_.macro("PORTABLE");
-      e.preamble = "/* SIMD for the Centroid kernel where the compiler targets SSE2 or AVX (define " + portable +
-                   " for\n * plain C everywhere). */\n";
-      e.preamble += "#if !defined(" + portable +
-                    ") && (defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2))\n";
+      e.preamble = "/* SIMD for the Centroid kernel where the compiler targets SSE2 or AVX (define " +
+                   portable + " for\n * plain C everywhere). */\n";
+      e.preamble +=
+          "#if !defined(" + portable +
+          ") && (defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2))\n";
       e.preamble += "#define " + h_.macro("SSE2") + " 1\n#include <emmintrin.h>\n";
       e.preamble += "#if defined(__AVX__)\n#define " + h_.macro("AVX") + " 1\n#include <immintrin.h>\n";
       e.preamble += "#elif defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))\n";
-      e.preamble += "#define " + h_.macro("AVX_AT_RUN_TIME") + " 1  /* an AVX kernel, used where the CPU has AVX */\n";
+      e.preamble +=
+          "#define " + h_.macro("AVX_AT_RUN_TIME") + " 1  /* an AVX kernel, used where the CPU has AVX */\n";
       e.preamble += "#include <immintrin.h>\n#endif\n#endif\n\n";
     }
     e.definitions = function_helpers(function_ops_, h_.prefix()) + definitions_;
@@ -227,7 +235,8 @@ class Writer {
       // Without a NaN degree (the common case), fuzzylite's NaN-ignoring min and max are the
       // plain ones: rules of Minimum `and`s and Maximum `or`s then take the faster form.
       std::string test;
-      for (const std::string& name : value_names_) test += (test.empty() ? "" : " || ") + name + " != " + name;
+      for (const std::string& name : value_names_)
+        test += (test.empty() ? "" : " || ") + name + " != " + name;
       e.body.push_back("const int nan_free = " + (test.empty() ? std::string("1") : "!(" + test + ")") + ";");
     }
     if (!accumulators_.empty()) {
@@ -284,8 +293,8 @@ class Writer {
     auto it = functions_.find(key);
     if (it == functions_.end()) {
       const std::string name = h_.local("fn_") + key;
-      FunctionC c = function_c(function, name, comment + ": Function " + function.formula, h_.prefix(),
-                               function_ops_);
+      FunctionC c =
+          function_c(function, name, comment + ": Function " + function.formula, h_.prefix(), function_ops_);
       definitions_ += c.definition + "\n";
       it = functions_.emplace(key, std::make_pair(name, std::move(c))).first;
     }
@@ -380,9 +389,10 @@ class Writer {
           if (m_.outputs[o].enabled) chained_.insert({o, p.term});
         }
     for (const auto& [o, t] : chained_) {
-      accumulators_.push_back(T() + " " + chained_var(o, t) + " = " + L(0.0) + ";  /* chained: " +
-                              comment_text(m_.outputs[o].name) + " is " +
-                              comment_text(m_.outputs[o].terms[static_cast<std::size_t>(t)].name) + " so far */");
+      accumulators_.push_back(T() + " " + chained_var(o, t) + " = " + L(0.0) +
+                              ";  /* chained: " + comment_text(m_.outputs[o].name) + " is " +
+                              comment_text(m_.outputs[o].terms[static_cast<std::size_t>(t)].name) +
+                              " so far */");
       accumulators_.push_back("(void)" + chained_var(o, t) + ";");
       ++stack_;
     }
@@ -772,7 +782,8 @@ class Writer {
         // fuzzylite's Aggregated::activationDegree: the aggregation folded from 0, or the sum.
         const std::string r = chained_var(o, p.term);
         const auto& aggregation = m_.outputs[o].aggregation;
-        lines.push_back(indent + r + " = " + (aggregation ? call(h_, snorm_helper(*aggregation), r, "t") : r + " + t") + ";");
+        lines.push_back(indent + r + " = " +
+                        (aggregation ? call(h_, snorm_helper(*aggregation), r, "t") : r + " + t") + ";");
       }
       const OutputPlan& plan = plans_[o];
       for (std::size_t s = 0; s < plan.slots.size(); ++s)
@@ -1173,7 +1184,8 @@ class Writer {
             L_.push_back("    degrees[count++] = " + c + ";");
             L_.push_back("  }");
           }
-          L_.push_back("  value = " + kernel + "(rows, degrees, count, " + std::to_string(plan.padded) + ", " + x + ");");
+          L_.push_back("  value = " + kernel + "(rows, degrees, count, " + std::to_string(plan.padded) +
+                       ", " + x + ");");
           L_.push_back("#else");
           L_.push_back("  " + T() + " num[4] = {" + L(0.0) + "}, den[4] = {" + L(0.0) + "};");
           L_.push_back("  int i, j;");
@@ -1185,7 +1197,8 @@ class Writer {
           L_.push_back("      den[j] += y;");
           L_.push_back("    }");
           L_.push_back("  }");
-          L_.push_back("  value = ((num[0] + num[1]) + (num[2] + num[3])) / ((den[0] + den[1]) + (den[2] + den[3]));");
+          L_.push_back(
+              "  value = ((num[0] + num[1]) + (num[2] + num[3])) / ((den[0] + den[1]) + (den[2] + den[3]));");
           L_.push_back("#endif");
           stack_ += 2 * plan.terms.size() + 8;
         } else {
@@ -1289,13 +1302,14 @@ class Writer {
         if (points.empty()) {
           std::vector<double> x(plan.resolution);
           for (std::size_t i = 0; i < plan.resolution; ++i)
-            x[i] = right ? out.maximum - (static_cast<double>(plan.resolution - 1 - i) + 0.5) * plan.dx : plan.x[i];
+            x[i] = right ? out.maximum - (static_cast<double>(plan.resolution - 1 - i) + 0.5) * plan.dx
+                         : plan.x[i];
           points = h_.local(right ? "fright_x" : "frow_x") + std::to_string(o);
           definitions_ += "/* output " + comment_text(out.name) + ": the " +
                           (right ? "Bisector's right-hand" : "defuzzifier's") +
                           " sample points, for its Function terms */\n";
-          definitions_ += "static const double " + points + "[" + n + "] = " +
-                          array_initializer(Scalar{false}, x, 4, "    ") + ";\n\n";
+          definitions_ += "static const double " + points + "[" + n +
+                          "] = " + array_initializer(Scalar{false}, x, 4, "    ") + ";\n\n";
         }
         const std::string r = row(o, t, right);
         const std::string key = "out" + std::to_string(o) + "_" + std::to_string(t);
@@ -1303,12 +1317,12 @@ class Writer {
         outputs_.push_back("    {");
         outputs_.push_back("      int k;");
         outputs_.push_back("      for (k = 0; k < " + n + "; ++k)");
-        outputs_.push_back("        " + r + "[k] = " +
-                           function_call(out.terms[static_cast<std::size_t>(t)].shape, key,
-                                         "output " + out.name + ", term " +
-                                             out.terms[static_cast<std::size_t>(t)].name,
-                                         points + "[k]") +
-                           ";");
+        outputs_.push_back(
+            "        " + r + "[k] = " +
+            function_call(out.terms[static_cast<std::size_t>(t)].shape, key,
+                          "output " + out.name + ", term " + out.terms[static_cast<std::size_t>(t)].name,
+                          points + "[k]") +
+            ";");
         outputs_.push_back("    }");
         stack_ += plan.resolution;
       }
@@ -1352,7 +1366,8 @@ class Writer {
           const bool average = out.defuzzifier->kind != DefuzzifierKind::WeightedSum;
           const std::string n = std::to_string(o);
           L_.push_back("  if (" + a + ") {");
-          L_.push_back("    " + T() + " ws = " + L(0.0) + (average ? ", ww = " + L(0.0) : std::string()) + ", w, z;");
+          L_.push_back("    " + T() + " ws = " + L(0.0) + (average ? ", ww = " + L(0.0) : std::string()) +
+                       ", w, z;");
           L_.push_back("    int k;");
           L_.push_back("    for (k = 0; k < n" + n + "; ++k) {");
           L_.push_back("      w = g" + n + "[k];");

@@ -82,8 +82,12 @@ std::vector<Case> random_cases(std::size_t count, std::uint64_t seed, bool matla
     } catch (const fz::CompileError&) {
       continue;  // (the fuzzylite generator's engines all compile; a derived MATLAB one may not)
     }
-    Case c{std::string(matlab ? "random MATLAB engine #" : options.functions ? (options.chained ? "random Function+chained engine #" : "random Function engine #") : options.chained ? "random chained engine #" : "random engine #") + std::to_string(cases.size()) +
-               " (seed " + std::to_string(seed) + ")",
+    Case c{std::string(matlab              ? "random MATLAB engine #"
+                       : options.functions ? (options.chained ? "random Function+chained engine #"
+                                                              : "random Function engine #")
+                       : options.chained   ? "random chained engine #"
+                                           : "random engine #") +
+               std::to_string(cases.size()) + " (seed " + std::to_string(seed) + ")",
            std::move(model),
            {}};
     for (int r = 0; r < 12; ++r) c.inputs.push_back(random_inputs(rng, c.model));
