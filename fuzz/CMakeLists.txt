@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fuzzing (issue 10, docs/reliability.md). One target per reader; each target's source defines
 # LLVMFuzzerTestOneInput and is built in one of two ways:
 #   - FUZZYNAV_FUZZ=ON (the `asan` preset, clang, whose build also holds the sanitized test suite;
@@ -80,6 +81,13 @@ fuzzynav_fuzz_target(suite SOURCES fuzz_suite.cpp DICT dict/suite.dict MAX_LEN 1
 fuzzynav_fuzz_target(navigator SOURCES fuzz_navigator.cpp DICT dict/navigator.dict MAX_LEN 16384
   LIBS fuzzynav::nav fuzzynav::dsl
   SEEDS scenarios/navigators/*.json tests/nav/data/errors/*.json)
+
+fuzzynav_fuzz_target(tune_data SOURCES fuzz_tune_data.cpp DICT dict/tune_data.dict MAX_LEN 4096
+  LIBS fuzzynav::tune
+  SEEDS tests/tune/data/errors/*.csv fuzz/seeds/eval_csv/* rulebases/*.csv)
+fuzzynav_fuzz_target(tune_history SOURCES fuzz_tune_history.cpp DICT dict/tune_history.dict MAX_LEN 4096
+  LIBS fuzzynav::tune
+  SEEDS fuzz/seeds/tune_history/*)
 
 if(FUZZYNAV_FUZZ)
   set(fuzz_executables "")

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The navigator file reader and writer (nav/navigator.hpp). One list of members per struct
 // (`visit` below) drives both, so that the reader, the writer and the defaults cannot disagree.
 #include <algorithm>
@@ -271,6 +272,7 @@ void visit_planner(V& v, S& s) {
   v("lookahead", s.lookahead, positive(100.0));
   v("clearance_weight", s.clearance_weight, non_negative(1e6));
   v("unreachable_after", s.unreachable_after, positive(1e6));
+  v("replan_period", s.replan_period, non_negative(1e3));
 }
 
 template <class V, class S>
@@ -285,6 +287,8 @@ void visit_recovery(V& v, S& s) {
   v("turn_tolerance", s.turn_tolerance, Range{0.0, kPi, true, false});
   v("turn_time", s.turn_time, non_negative(1e3));
   v("max_attempts", s.max_attempts, between(0, 1e6));
+  v("stop_distance", s.stop_distance, non_negative(10.0));
+  v("brake_time", s.brake_time, non_negative(100.0));
 }
 
 // ---- reading ----------------------------------------------------------------------------------

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A navigator at work: the per-run, mutable part (MuJoCo's model/data split: nav::Navigator is
 // the const model every run shares, NavigatorState the data one run owns).
 //
@@ -67,6 +68,7 @@ struct RunContext {
 
 struct NavigatorStats {
   long replans = 0;             // plans made or repaired because the map changed
+  long expansions = 0;          // cells the planner expanded, over all its searches
   long recoveries = 0;          // recovery attempts started
   double planning_cpu_s = 0.0;  // CPU time in the planner (not deterministic)
   double mapping_cpu_s = 0.0;   // CPU time updating the map (not deterministic)
@@ -121,6 +123,11 @@ class NavigatorState {
   void update_layers(const Observation& observation);
   void choose_goal(const Observation& observation);
   void recover(const Observation& observation);
+  void measure_gaps(const Observation& observation);
+  // The free distance ahead of the front edge and behind the rear edge, within the footprint's
+  // width, from the latest rays (the scan's less the distance driven since it).
+  double front_gap(Point here) const;
+  double rear_gap(Point here) const;
 
   const Navigator* navigator_;
   std::unique_ptr<fuzzy::Evaluator> evaluator_;
@@ -136,7 +143,15 @@ class NavigatorState {
   Point goal_;
   double time_ = 0.0;
   double next_scan_ = 0.0;
-  double no_path_since_ = -1.0;  // when the planner last lost its path (-1: it has one)
+  double no_path_since_ = -1.0;
+  double next_plan_ = 0.0;  // when the planner last lost its path (-1: it has one)
+  struct Gaps {
+    double front = 1e300;
+    double rear = 1e300;
+  };
+  Gaps sector_gaps_;  // this step's sector rays
+  Gaps scan_gaps_;    // the last scan's
+  Point scan_at_;     // where the last scan was taken
 
   std::unique_ptr<OccupancyGrid> map_;
   std::unique_ptr<Planner> planner_;
