@@ -9,22 +9,31 @@ foreach(source ${FUZZYNAV_BENCH_SOURCES})
   fuzzynav_target_flags(${name})
 endforeach()
 
-# bench_export_c: rulebases/rodic_mester.fll compiled to C by our own `fuzzynav export c` at
-# build time (double and --float), built as C99 with the build's flags (-O3 in release), and
-# timed against the native engine and fuzzylite in one run.
+# bench_export_c: rulebases/rodic_mester.fll, and two files of tests/corpus (Function terms,
+# chained inference), compiled to C by our own `fuzzynav export c` at build time (double and
+# --float), built as C99 with the build's flags (-O3 in release), and timed against the native
+# engine and fuzzylite in one run.
 if(TARGET bench_export_c)
   enable_language(C)
   set(generated ${CMAKE_CURRENT_BINARY_DIR}/export_c)
-  set(rulebase ${PROJECT_SOURCE_DIR}/rulebases/rodic_mester.fll)
-  add_custom_command(
-    OUTPUT ${generated}/rodic_mester.c ${generated}/rodic_mester.h
-           ${generated}/rodic_mester_float.c ${generated}/rodic_mester_float.h
-    COMMAND $<TARGET_FILE:fuzzynav_cli> export c ${rulebase} -o ${generated}
-    COMMAND $<TARGET_FILE:fuzzynav_cli> export c ${rulebase} -o ${generated} --name rodic_mester_float --float
-    DEPENDS fuzzynav_cli ${rulebase}
-    COMMENT "fuzzynav export c rulebases/rodic_mester.fll (double and --float)")
-  target_sources(bench_export_c PRIVATE ${generated}/rodic_mester.c ${generated}/rodic_mester_float.c)
-  set_source_files_properties(${generated}/rodic_mester.c ${generated}/rodic_mester_float.c PROPERTIES
+  set(generated_sources)
+  foreach(pair "rodic_mester=rulebases/rodic_mester.fll"
+               "approximation=tests/corpus/fll/fuzzylite_ts_approximation.fll"
+               "dimmer_chained=tests/corpus/fll/fuzzylite_mamdani_SimpleDimmerChained.fll")
+    string(REPLACE "=" ";" pair ${pair})
+    list(GET pair 0 name)
+    list(GET pair 1 file)
+    set(rulebase ${PROJECT_SOURCE_DIR}/${file})
+    add_custom_command(
+      OUTPUT ${generated}/${name}.c ${generated}/${name}.h ${generated}/${name}_float.c ${generated}/${name}_float.h
+      COMMAND $<TARGET_FILE:fuzzynav_cli> export c ${rulebase} -o ${generated} --name ${name}
+      COMMAND $<TARGET_FILE:fuzzynav_cli> export c ${rulebase} -o ${generated} --name ${name}_float --float
+      DEPENDS fuzzynav_cli ${rulebase}
+      COMMENT "fuzzynav export c ${file} (double and --float)")
+    list(APPEND generated_sources ${generated}/${name}.c ${generated}/${name}_float.c)
+  endforeach()
+  target_sources(bench_export_c PRIVATE ${generated_sources})
+  set_source_files_properties(${generated_sources} PROPERTIES
     LANGUAGE C COMPILE_OPTIONS "-std=c99;-pedantic;-Wall;-Wextra;-Werror")
   target_include_directories(bench_export_c PRIVATE ${generated})
   target_link_libraries(bench_export_c PRIVATE m)

@@ -67,6 +67,19 @@ bool chained(const fz::EngineModel& model) {
   return false;
 }
 
+// Whether some proposition reads an output's activation degree: an enabled output, a term (not
+// `any`, which is a constant, nor a disabled output, which reads 0).
+bool reads_activation(const fz::EngineModel& model) {
+  for (const fz::RuleBlock& block : model.rule_blocks)
+    for (const fz::Rule& rule : block.rules)
+      for (const fz::Proposition& p : rule.propositions) {
+        if (p.kind != fz::VariableKind::Output || p.term == fz::kNoTerm) continue;
+        if (!p.hedges.empty() && p.hedges.back() == fz::Hedge::Any) continue;
+        if (model.outputs[static_cast<std::size_t>(p.variable)].enabled) return true;
+      }
+  return false;
+}
+
 bool has_function(const fz::EngineModel& model) {
   for (const fz::InputVariable& in : model.inputs)
     for (const fz::Term& term : in.terms)
@@ -220,8 +233,9 @@ TEST_CASE("export c: Function terms and chained inference are exported", "[expor
     options.name = "chained";
     fuzzynav::export_c::CFiles files;
     REQUIRE_NOTHROW(files = fuzzynav::export_c::generate(model, options));
-    // A proposition over an output reads a running activation degree r<o>_<t>.
-    if (chained(model)) CHECK(files.source.find("chained: ") != std::string::npos);
+    // A proposition over an output reads a running activation degree r<o>_<t>, declared with a
+    // "chained: " comment (and only then).
+    CHECK(reads_activation(model) == (files.source.find("chained: ") != std::string::npos));
     functions += has_function(model);
     chains += chained(model);
   }
