@@ -169,8 +169,8 @@ long bench(const std::string& relative, std::size_t kInputs, std::size_t kOutput
       "    \"native_speedup_vs_fuzzylite\": %.1f,\n    \"max_abs_diff_c_vs_native\": %.3g,\n"
       "    \"max_abs_diff_c_vs_fuzzylite\": %.3g,\n    \"max_diff_float_vs_native_per_range_width\": %.3g,\n"
       "    \"nan_mismatches\": %ld\n  }%s\n",
-      relative.c_str(), count, kBatch, seed, c, single, native, fl, fl / c, native / c, fl / single, fl / native,
-      c_vs_native, c_vs_fuzzylite, float_vs_native, nan_mismatches, last ? "" : ",");
+      relative.c_str(), count, kBatch, seed, c, single, native, fl, fl / c, native / c, fl / single,
+      fl / native, c_vs_native, c_vs_fuzzylite, float_vs_native, nan_mismatches, last ? "" : ",");
   return nan_mismatches;
 }
 
@@ -211,8 +211,8 @@ int main(int argc, char** argv) {
   long mismatches = 0;
   if (all) std::printf("[\n");  // one object per rulebase; an array of them with `all`
   if (all || which == "rodic_mester") {
-    const long m = bench<RodicMester, RodicMesterFloat>("rulebases/rodic_mester.fll", RODIC_MESTER_INPUT_COUNT,
-                                                        RODIC_MESTER_OUTPUT_COUNT, n, seed, !all);
+    const long m = bench<RodicMester, RodicMesterFloat>(
+        "rulebases/rodic_mester.fll", RODIC_MESTER_INPUT_COUNT, RODIC_MESTER_OUTPUT_COUNT, n, seed, !all);
     if (m < 0) return 1;
     mismatches += m;
   }
@@ -224,9 +224,9 @@ int main(int argc, char** argv) {
     mismatches += m;
   }
   if (all || which == "dimmer_chained") {
-    const long m = bench<Dimmer, DimmerFloat>("tests/corpus/fll/fuzzylite_mamdani_SimpleDimmerChained.fll",
-                                              DIMMER_CHAINED_INPUT_COUNT, DIMMER_CHAINED_OUTPUT_COUNT, n, seed,
-                                              true);
+    const long m =
+        bench<Dimmer, DimmerFloat>("tests/corpus/fll/fuzzylite_mamdani_SimpleDimmerChained.fll",
+                                   DIMMER_CHAINED_INPUT_COUNT, DIMMER_CHAINED_OUTPUT_COUNT, n, seed, true);
     if (m < 0) return 1;
     mismatches += m;
   }

@@ -193,9 +193,9 @@ CFiles generate(const fuzzy::EngineModel& model, const Options& options) {
   h += " * are then what the engine computes for it). Each call starts from a fresh state (no\n";
   h += " * history, as `fuzzynav eval` from a freshly loaded engine: no lock-previous value" +
        std::string(evaluation.keeps_outputs
-                       ? ", and the\n * outputs' previous values that Function terms read are NaN"
+                       ? ", and NaN\n * for the outputs' previous values that Function terms read"
                        : "") +
-       "; use " + name + "_evaluate_state for a time series). */\n";
+       ";\n * use " + name + "_evaluate_state for a time series). */\n";
   h += "int " + name + "_evaluate(const double inputs[" + in_count + "], double outputs[" + out_count +
        "]);\n\n";
   h += "/* The same, with the history kept in *state (updated by the call). */\n";

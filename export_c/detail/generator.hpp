@@ -14,10 +14,10 @@
 namespace fuzzynav::export_c::detail {
 
 struct Evaluation {
-  std::string preamble;           // preprocessor lines after #include <math.h> (SIMD headers)
-  std::string definitions;        // static functions and tables, before the evaluate function
-  std::vector<std::string> body;  // the statements of NAME_evaluate_state, unindented
-  std::size_t stack_doubles = 0;  // an estimate of the locals (doubles) evaluate keeps on the stack
+  std::string preamble;            // preprocessor lines after #include <math.h> (SIMD headers)
+  std::string definitions;         // static functions and tables, before the evaluate function
+  std::vector<std::string> body;   // the statements of NAME_evaluate_state, unindented
+  std::size_t stack_doubles = 0;   // an estimate of the locals (doubles) evaluate keeps on the stack
   std::vector<std::string> notes;  // what the generated code does differently from the plain loop
   bool keeps_outputs = false;      // a Function term reads output values: NAME_state keeps `last`
 };

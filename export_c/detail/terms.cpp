@@ -289,7 +289,8 @@ void fuzzylite_body(const fuzzy::TermShape& shape, Body& b) {
                    b.L(t.vertex_c - t.vertex_b) + ";");
           }
         } else if constexpr (std::is_same_v<Type, Function>) {
-          throw std::logic_error("export_c: a Function term has no membership function here (function_c writes it)");
+          throw std::logic_error(
+              "export_c: a Function term has no membership function here (function_c writes it)");
         } else {
           static_assert(std::is_same_v<Type, Constant> || std::is_same_v<Type, Linear>);
           throw std::logic_error("export_c: a Constant or Linear term has no membership function");
