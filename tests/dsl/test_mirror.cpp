@@ -32,7 +32,7 @@ TEST_CASE("mirror: the declared map is read and described as people write it", "
         "course -> -course, proximityRgt <-> proximityLft, yawrate -> -yawrate");
 }
 
-TEST_CASE("mirror: no map is not an error; properties other tools use are left alone", "[mirror]") {
+TEST_CASE("mirror: no map is not an error, and properties other tools use are left alone", "[mirror]") {
   for (const std::string properties : {"", "[1, 2]", "\"a note\"", "{}", R"({"author": "x"})"}) {
     INFO(properties);
     std::string error = "stale";
