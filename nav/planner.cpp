@@ -15,8 +15,6 @@ constexpr int kDx[8] = {1, 0, -1, 0, 1, -1, -1, 1};
 constexpr int kDy[8] = {0, 1, 0, -1, 1, 1, -1, -1};
 // Step lengths in cost units: a side is kUnit, a diagonal sqrt(2) kUnit rounded (1.4142).
 constexpr Planner::Cost kDiagonal = 14142;
-constexpr Planner::Cost kStep[8] = {Planner::kUnit, Planner::kUnit, Planner::kUnit, Planner::kUnit,
-                                    kDiagonal,      kDiagonal,      kDiagonal,      kDiagonal};
 
 Planner::Cost add(Planner::Cost a, Planner::Cost b) {
   if (a >= Planner::kNever || b >= Planner::kNever) return Planner::kNever;
