@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The open lists' heap (nav/detail/indexed_heap.hpp) against a sorted reference: after random
 // pushes (new cells, keys lowered, raised or set to the same value), removals and pops, the heap
 // pops exactly the reference's order (key, then cell), and contains() and key() agree with it.
