@@ -211,7 +211,7 @@ std::string report_html(const CompareOptions& o, const PreparedRun& prepared,
 }
 
 int run_compare(const CompareOptions& o) {
-  const std::optional<PreparedRun> prepared = prepare_run(o.scenario, o.overrides, std::cerr);
+  const std::optional<PreparedRun> prepared = app::prepare_run(o.scenario, o.overrides, std::cerr);
   if (!prepared) return kFailure;
 
   std::vector<ControllerRun> runs;

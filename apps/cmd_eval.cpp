@@ -30,6 +30,7 @@
 #include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "apps/rulebase_loader.hpp"
+#include "experiment/trace_text.hpp"
 #include "common/csv.hpp"
 #include "dsl/diagnostic.hpp"
 #include "fuzzy_engine/engine.hpp"
@@ -151,77 +152,9 @@ std::string missing_inputs_message(const fuzzy::EngineModel& model, const std::v
 
 // ---- one evaluation, printed ------------------------------------------------------------------
 
-std::string rule_text(const fuzzy::EngineModel& model, const fuzzy::Rule& rule) {
-  if (!rule.text.empty()) return rule.text;
-  try {
-    return fuzzy::fuzzylite_rule_text(model, rule);
-  } catch (const std::exception&) {
-    return "(rule)";
-  }
-}
-
-std::string bar(double degree) {
-  constexpr int kWidth = 10;
-  const double clamped = std::isnan(degree) ? 0.0 : std::min(1.0, std::max(0.0, degree));
-  const int filled = static_cast<int>(std::lround(clamped * kWidth));
-  return "|" + std::string(static_cast<std::size_t>(filled), '#') +
-         std::string(static_cast<std::size_t>(kWidth - filled), ' ') + "|";
-}
-
-std::string fixed(double value) {
-  if (std::isnan(value)) return "  nan";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%5.3f", value);
-  return buffer;
-}
-
 void print_text(const fuzzy::EngineModel& model, const std::vector<double>& outputs,
                 const fuzzy::Trace* trace) {
-  std::ostream& out = std::cout;
-  if (trace) {
-    out << "inputs:\n";
-    for (std::size_t i = 0; i < model.inputs.size(); ++i) {
-      out << "  " << model.inputs[i].name << " = " << shortest(trace->inputs[i]) << "\n    ";
-      for (std::size_t t = 0; t < model.inputs[i].terms.size(); ++t)
-        out << (t ? "  " : "") << model.inputs[i].terms[t].name << " " << fixed(trace->input_degrees[i][t]);
-      out << "\n";
-    }
-    out << "rules (degree, * = fired):\n";
-    std::size_t block_shown = static_cast<std::size_t>(-1);
-    for (const fuzzy::RuleTrace& r : trace->rules) {
-      const fuzzy::RuleBlock& block = model.rule_blocks[r.block];
-      if (r.block != block_shown && model.rule_blocks.size() > 1) {
-        out << "  block " << (block.name.empty() ? std::to_string(r.block + 1) : block.name)
-            << (block.enabled ? "" : " (disabled)") << ":\n";
-      }
-      block_shown = r.block;
-      char number[16];
-      std::snprintf(number, sizeof number, "%3zu", r.rule + 1);
-      out << "  " << number << " " << fixed(r.activation_degree) << " " << bar(r.activation_degree)
-          << (r.fired ? " * " : "   ") << rule_text(model, block.rules[r.rule]) << "\n";
-    }
-    out << "outputs:\n";
-  }
-  for (std::size_t o = 0; o < model.outputs.size(); ++o) {
-    out << (trace ? "  " : "") << model.outputs[o].name << " = " << shortest(outputs[o]);
-    if (trace) {
-      const fuzzy::OutputTrace& ot = trace->outputs[o];
-      if (!ot.defuzzified) {
-        out << "  (no rule fired: "
-            << (model.outputs[o].lock_previous ? "previous value or default" : "default") << ")";
-      } else {
-        // Activated terms, by term, with the strongest degree of each.
-        std::map<std::size_t, double> strongest;
-        for (const auto& a : ot.activated)
-          strongest[a.term] = strongest.count(a.term) ? std::max(strongest[a.term], a.degree) : a.degree;
-        out << "  (activated:";
-        for (const auto& [term, degree] : strongest)
-          out << " " << model.outputs[o].terms[term].name << " " << fixed(degree);
-        out << ")";
-      }
-    }
-    out << "\n";
-  }
+  std::cout << experiment::evaluation_text(model, outputs, trace);
 }
 
 nlohmann::ordered_json number_or_null(double value) {
@@ -249,7 +182,7 @@ void print_json(const fuzzy::EngineModel& model, const std::vector<double>& outp
       const fuzzy::RuleBlock& block = model.rule_blocks[r.block];
       rules.push_back({{"block", block.name},
                        {"index", r.rule + 1},
-                       {"rule", rule_text(model, block.rules[r.rule])},
+                       {"rule", experiment::rule_text(model, block.rules[r.rule])},
                        {"activation", number_or_null(r.activation_degree)},
                        {"fired", r.fired}});
     }

@@ -330,6 +330,9 @@ void NavigatorState::recover(const Observation& o) {
 
 Command NavigatorState::step(const Observation& o) {
   time_ = o.time;
+  pose_ = o.pose;
+  forward_speed_ = o.forward_speed;
+  yaw_rate_ = o.yaw_rate;
   if (mode_ == NavMode::Unreachable) {
     command_ = {};
     return command_;

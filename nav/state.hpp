@@ -110,6 +110,10 @@ class NavigatorState {
   NavMode mode() const { return mode_; }
   Point goal() const { return goal_; }  // the sub-goal (the target without a planner)
   double time() const { return time_; }
+  // The pose and speeds the last step was given (localisation's, as the features saw them).
+  Pose pose() const { return pose_; }
+  double forward_speed() const { return forward_speed_; }
+  double yaw_rate() const { return yaw_rate_; }
   bool unreachable() const { return mode_ == NavMode::Unreachable; }
 
   NavigatorStats stats() const;
@@ -141,6 +145,9 @@ class NavigatorState {
   NavMode mode_ = NavMode::Track;
   Point goal_;
   double time_ = 0.0;
+  Pose pose_;
+  double forward_speed_ = 0.0;
+  double yaw_rate_ = 0.0;
   double next_scan_ = 0.0;
   double no_path_since_ = -1.0;
   double next_plan_ = 0.0;  // when the planner last lost its path (-1: it has one)
