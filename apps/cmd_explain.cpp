@@ -37,7 +37,8 @@ int explain_command(const ExplainOptions& o) {
   const double time = parse_time(o.at);
   const auto explanation = experiment::explain_run(o.run_directory, time, std::cerr);
   if (!explanation) return kFailure;
-  std::cout << (o.json ? experiment::explanation_json(*explanation) : experiment::explanation_text(*explanation));
+  std::cout << (o.json ? experiment::explanation_json(*explanation)
+                       : experiment::explanation_text(*explanation));
   return kSuccess;
 }
 
@@ -47,11 +48,13 @@ const CommandRegistration registration{Command{
     "rulebase inputs, rule trace, outputs, navigator state, sub-goal",
     55, [](CLI::App& sub) -> Runner {
       auto o = std::make_shared<ExplainOptions>();
-      sub.add_option("run_dir", o->run_directory, "Run directory written by `fuzzynav run --out DIR`")->required();
+      sub.add_option("run_dir", o->run_directory, "Run directory written by `fuzzynav run --out DIR`")
+          ->required();
       sub.add_option("--at", o->at, "Time in seconds: the navigation step at or before it is explained")
           ->required();
-      sub.add_flag("--json", o->json,
-                   "Print JSON: {\"time\", \"inputs\", \"outputs\", \"rules\", \"nav_state\", \"goal\", ...}");
+      sub.add_flag(
+          "--json", o->json,
+          "Print JSON: {\"time\", \"inputs\", \"outputs\", \"rules\", \"nav_state\", \"goal\", ...}");
       return [o] { return explain_command(*o); };
     }}};
 

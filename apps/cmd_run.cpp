@@ -84,7 +84,8 @@ struct RunCommandOptions {
 
 int run_command(const RunCommandOptions& o) {
   if (o.dump_scenario) {
-    const std::optional<sim::Scenario> scenario = app::load_resolved_scenario(o.scenario, o.overrides, std::cerr);
+    const std::optional<sim::Scenario> scenario =
+        app::load_resolved_scenario(o.scenario, o.overrides, std::cerr);
     if (!scenario) return kFailure;
     std::cout << sim::to_json_text(*scenario);
     return kSuccess;

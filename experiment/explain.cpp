@@ -47,11 +47,13 @@ nlohmann::ordered_json number_or_null(double value) {
 
 }  // namespace
 
-std::optional<Explanation> explain_run(const std::filesystem::path& directory, double time, std::ostream& err) {
+std::optional<Explanation> explain_run(const std::filesystem::path& directory, double time,
+                                       std::ostream& err) {
   const std::string dir = directory.string();
   std::error_code error;
   if (!std::filesystem::is_directory(directory, error)) {
-    err << dir << ": error: no such directory (expected a run directory written by `fuzzynav run --out DIR`)\n";
+    err << dir
+        << ": error: no such directory (expected a run directory written by `fuzzynav run --out DIR`)\n";
     return std::nullopt;
   }
   const std::filesystem::path scenario_path = directory / "scenario.json";
@@ -101,8 +103,8 @@ std::optional<Explanation> explain_run(const std::filesystem::path& directory, d
   const auto inputs = state.inputs();
   for (std::size_t i = 0; i < navigator.features.size(); ++i) {
     const nav::BoundFeature& f = navigator.features[i];
-    x.features.push_back({std::string(nav::name_of(f.kind)), feature_unit(f.kind), navigator.input_names[f.input],
-                          features[i], inputs[f.input]});
+    x.features.push_back({std::string(nav::name_of(f.kind)), feature_unit(f.kind),
+                          navigator.input_names[f.input], features[i], inputs[f.input]});
   }
   x.model = *prepared->rulebase().model;
   x.inputs.assign(inputs.begin(), inputs.end());
@@ -130,12 +132,13 @@ std::optional<Explanation> explain_run(const std::filesystem::path& directory, d
 std::string explanation_text(const Explanation& x) {
   std::ostringstream out;
   out << "explain: " << x.run_directory << ", navigation step at " << format("%.3f", x.time) << " s";
-  if (x.time != x.requested_time) out << " (the last at or before " << shortest_number(x.requested_time) << " s)";
+  if (x.time != x.requested_time)
+    out << " (the last at or before " << shortest_number(x.requested_time) << " s)";
   out << " of a " << format("%.2f", x.run_end) << " s run\n";
   out << "navigator " << x.navigator << ", rulebase " << x.rulebase << "\n";
   out << "pose: x " << format("%.3f", x.pose.x) << " m, y " << format("%.3f", x.pose.y) << " m, heading "
-      << format("%.1f", x.pose.heading * 180.0 / M_PI) << " deg; forward speed " << format("%.3f", x.forward_speed)
-      << " m/s, yaw rate " << format("%.3f", x.yaw_rate) << " rad/s\n";
+      << format("%.1f", x.pose.heading * 180.0 / M_PI) << " deg; forward speed "
+      << format("%.3f", x.forward_speed) << " m/s, yaw rate " << format("%.3f", x.yaw_rate) << " rad/s\n";
   out << "navigator state: " << nav::name_of(x.mode) << "; goal (" << format("%.3f", x.goal.x) << ", "
       << format("%.3f", x.goal.y) << ")";
   if (x.goal.x != x.target.x || x.goal.y != x.target.y)

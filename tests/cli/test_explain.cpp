@@ -143,8 +143,9 @@ TEST_CASE("explain prints the pose, the features, the rule trace and the sub-goa
   const auto r = run_fuzzynav({"explain", dir.string(), "--at", "6"});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  for (const char* part : {"navigation step at 6.000 s", "pose: x ", "navigator state: ", "goal (",
-                           "features -> rulebase inputs:", "inputs:\n", "rules (degree, * = fired):", "outputs:\n"})
+  for (const char* part :
+       {"navigation step at 6.000 s", "pose: x ", "navigator state: ", "goal (",
+        "features -> rulebase inputs:", "inputs:\n", "rules (degree, * = fired):", "outputs:\n"})
     CHECK(r.out.find(part) != std::string::npos);
   // The rule lines are eval --trace's: the same rulebase at the same inputs prints them alike.
   const auto j = nlohmann::json::parse(run_fuzzynav({"explain", dir.string(), "--at", "6", "--json"}).out);
