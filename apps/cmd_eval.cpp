@@ -55,15 +55,6 @@ struct InputError {
   std::string message;
 };
 
-// "nan", "inf", "-inf", or the shortest text that reads back as the same double.
-std::string shortest(double value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
-
 // CSV cells: full precision, %.17g.
 std::string full_precision(double value) {
   if (std::isnan(value)) return "nan";

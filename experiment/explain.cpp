@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <numbers>
 #include <ostream>
 #include <sstream>
 #include <system_error>
@@ -35,9 +36,9 @@ std::string feature_unit(nav::FeatureKind kind) {
   return {};
 }
 
-std::string format(const char* format, double value) {
+std::string format(const char* pattern, double value) {
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
+  std::snprintf(buffer, sizeof buffer, pattern, value);
   return buffer;
 }
 
@@ -137,7 +138,7 @@ std::string explanation_text(const Explanation& x) {
   out << " of a " << format("%.2f", x.run_end) << " s run\n";
   out << "navigator " << x.navigator << ", rulebase " << x.rulebase << "\n";
   out << "pose: x " << format("%.3f", x.pose.x) << " m, y " << format("%.3f", x.pose.y) << " m, heading "
-      << format("%.1f", x.pose.heading * 180.0 / M_PI) << " deg; forward speed "
+      << format("%.1f", x.pose.heading * 180.0 / std::numbers::pi) << " deg; forward speed "
       << format("%.3f", x.forward_speed) << " m/s, yaw rate " << format("%.3f", x.yaw_rate) << " rad/s\n";
   out << "navigator state: " << nav::name_of(x.mode) << "; goal (" << format("%.3f", x.goal.x) << ", "
       << format("%.3f", x.goal.y) << ")";

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -86,7 +87,7 @@ TEST_CASE("explain --json: the step at or before T, as trace.csv recorded it", "
   const auto r = run_fuzzynav({"explain", dir.string(), "--at", std::to_string(asked), "--json"});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(listing(dir) == before);  // explain writes nothing
+  CHECK((listing(dir) == before));  // explain writes nothing
   const nlohmann::json x = nlohmann::json::parse(r.out);
   // trace.csv writes 10 significant digits: values agree to that.
   CHECK(x["time"].get<double>() == Approx(row_time).margin(1e-9));
@@ -198,5 +199,5 @@ TEST_CASE("explain refuses bad input and writes nothing", "[cli][explain]") {
     const auto r = run_fuzzynav({"explain", dir.string()});
     CHECK(r.exit_code == 2);
   }
-  CHECK(listing(dir) == before);
+  CHECK((listing(dir) == before));
 }
