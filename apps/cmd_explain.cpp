@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav explain RUN_DIR --at T [--json]: the navigation step of a run at or before time T,
 // and why the navigator commanded what it did (experiment/explain.hpp does the work).
 #include <CLI/App.hpp>

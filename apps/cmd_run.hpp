@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What `fuzzynav run`, `compare` and `explain` share: checking the command line's overrides
 // and preparing the run (experiment/prepared_run.hpp), the one-line outcome.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `fuzzynav explain RUN_DIR --at T`: why the robot did what it did at a moment of a run. The run
 // is repeated from RUN_DIR/scenario.json (which `fuzzynav run` writes with the navigator it used,
 // so the repeat is the same run: runs are deterministic) up to the navigation step at or before

@@ -1,25 +1,13 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "experiment/prepared_run.hpp"
 
-#include <filesystem>
 #include <ostream>
-#include <system_error>
 #include <utility>
 
 #include "dsl/diagnostic.hpp"
+#include "experiment/inputs.hpp"
 
 namespace fuzzynav::experiment {
-
-namespace {
-
-// As given, made absolute (the resolved scenario is written elsewhere than it was read).
-std::string absolute_path(const std::string& path) {
-  if (path.empty()) return path;
-  std::error_code error;
-  const std::filesystem::path result = std::filesystem::absolute(path, error);
-  return (error ? std::filesystem::path(path) : result).lexically_normal().string();
-}
-
-}  // namespace
 
 sim::RunSetup PreparedRun::setup(const sim::Scenario* with) const {
   sim::RunSetup s;
@@ -39,25 +27,9 @@ std::optional<sim::Scenario> load_resolved_scenario(const std::string& path, con
   sim::Scenario scenario = std::move(*load.scenario);
   for (const auto& [name, kind] : sim::controller_names())
     if (name == o.controller) scenario.controller = kind;
-  for (const auto& [name, kind] : sim::engine_names())
-    if (name == o.engine) scenario.engine = kind;
-  for (const auto& [name, kind] : sim::integrator_names())
-    if (name == o.integrator) scenario.timing.integrator = kind;
-  // The navigator and the rulebase (docs/navigation.md: a flag beats a file, a rulebase beats
-  // a navigator's rulebase).
-  std::optional<nav::NavigatorSpec> flag_navigator, file_navigator;
-  if (!o.navigator.empty()) {
-    flag_navigator = read_navigator_or_report(o.navigator, err);
-    if (!flag_navigator) return std::nullopt;
-    scenario.navigator = absolute_path(o.navigator);
-  } else if (!scenario.navigator.empty() && scenario.rulebase.empty() && o.rulebase.empty()) {
-    file_navigator = read_navigator_or_report(scenario.navigator, err);
-    if (!file_navigator) return std::nullopt;
-  }
-  scenario.rulebase = choose_rulebase(o.rulebase.empty() ? std::string() : absolute_path(o.rulebase),
-                                      flag_navigator ? &*flag_navigator : nullptr, scenario.rulebase,
-                                      file_navigator ? &*file_navigator : nullptr);
-  if (!o.vehicle.empty()) scenario.vehicle = absolute_path(o.vehicle);
+  // Engine, integrator, navigator, rulebase and vehicle as sweep and bench resolve them.
+  if (!resolve_run_inputs(scenario, {o.rulebase, o.navigator, o.vehicle, o.engine, o.integrator}, err))
+    return std::nullopt;
   if (o.mu) sim::apply_mu_override(scenario, *o.mu);
   return scenario;
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Preparing one run of a scenario (what `fuzzynav run`, `compare` and `explain` share): loading
 // the scenario with the command line's overrides applied, its vehicle, navigator and rulebase
 // (through the navigator loader), and building the world and the navigator's evaluator once.

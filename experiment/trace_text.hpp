@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // How an evaluation of a rulebase is printed: `fuzzynav eval [--trace]` and `fuzzynav explain`
 // print the same text (inputs with their terms' degrees, every rule's activation, the outputs
 // with their activated terms).

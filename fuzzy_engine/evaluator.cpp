@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "fuzzy_engine/evaluator.hpp"
 
 #include <fl/Headers.h>
@@ -20,6 +21,9 @@ class NativeEvaluator final : public Evaluator {
   explicit NativeEvaluator(Engine engine) : engine_(std::move(engine)), workspace_(engine_) {}
   void evaluate(std::span<const double> inputs, std::span<double> outputs) override {
     fuzzy::evaluate(engine_, inputs, workspace_, outputs);
+  }
+  void evaluate_rows(std::span<const double> inputs, std::span<double> outputs) override {
+    fuzzy::evaluate_batch(engine_, inputs, workspace_, outputs);
   }
   void reset() override { workspace_.reset(); }
   std::unique_ptr<Evaluator> clone() const override { return std::make_unique<NativeEvaluator>(engine_); }

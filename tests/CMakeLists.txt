@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 add_subdirectory(common)
 add_subdirectory(fuzzy_engine)
 add_subdirectory(dsl)
@@ -8,6 +9,7 @@ add_subdirectory(nav)
 add_subdirectory(sim)
 add_subdirectory(report)
 add_subdirectory(experiment)
+add_subdirectory(tune)
 add_subdirectory(cli)
 add_subdirectory(corpus)
 add_subdirectory(install)

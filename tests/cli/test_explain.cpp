@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav explain RUN_DIR --at T: the step it explains is the run's (trace.csv agrees), `eval`
 // at its inputs gives its outputs, and bad input is refused with the README's exit statuses.
 #include <catch2/catch.hpp>
