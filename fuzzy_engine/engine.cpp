@@ -66,8 +66,10 @@ class Compiler {
     e_->model = model_;
     compile_inputs();
     compile_rules();
+    order_slots();
     finish_values();
     compile_outputs();
+    plan_direct();
     layout();
     e_->semantics = model_.semantics;
     if (model_.semantics == Semantics::Matlab) detail::compile_matlab(*e_, e_->matlab);
@@ -99,8 +101,10 @@ class Compiler {
     if (const auto* g = std::get_if<Gaussian>(&shape)) {
       e_->gaussian_slots.push_back(
           {input, slot, g->mean, 2.0 * g->standard_deviation * g->standard_deviation, g->height});
+    } else if (detail::ShapeSlot s = shape_slot(input, slot, shape); s.kind != detail::SlotKind::Generic) {
+      e_->shape_slots.push_back(s);
     } else {
-      e_->shape_slots.push_back(shape_slot(input, slot, shape));
+      e_->generic_slots.push_back({input, slot, shape});
     }
     return slot;
   }
@@ -110,7 +114,6 @@ class Compiler {
     detail::ShapeSlot s;
     s.input = input;
     s.slot = slot;
-    s.shape = shape;
     const auto set = [&s](K kind, std::initializer_list<double> p) {
       s.kind = kind;
       std::size_t i = 0;
@@ -242,6 +245,20 @@ class Compiler {
     if (provisional >= kOutputBase) return slots + hedged + constants + (provisional - kOutputBase);
     if (provisional < 0) return slots + (-1 - provisional);
     return provisional;
+  }
+
+  // The slots by kind (then by input and term, in the order they were met), in runs of one
+  // kind: fuzzification dispatches once per run. The order of the slots does not matter to
+  // the results (each writes its own value).
+  void order_slots() {
+    std::stable_sort(e_->shape_slots.begin(), e_->shape_slots.end(),
+                     [](const detail::ShapeSlot& a, const detail::ShapeSlot& b) { return a.kind < b.kind; });
+    for (std::size_t k = 0; k < e_->shape_slots.size(); ++k) {
+      const detail::SlotKind kind = e_->shape_slots[k].kind;
+      if (e_->slot_runs.empty() || e_->slot_runs.back().kind != kind)
+        e_->slot_runs.push_back({kind, static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k)});
+      e_->slot_runs.back().end = static_cast<std::uint32_t>(k + 1);
+    }
   }
 
   // A fold when the program is one value, a left-deep chain of one operator, or any tree of
@@ -433,6 +450,13 @@ class Compiler {
                  " consequents activate it (fuzzylite would fail when two of them fire)");
         }
       }
+      // Weighted outputs straight from the rules (OutputSpec::direct): not when a rule reads
+      // the activations (chained inference) nor when a term's value may read the outputs
+      // during defuzzification (a Function term).
+      spec.direct = spec.enabled && spec.has_defuzzifier && !spec.integral && output_values_.empty() &&
+                    std::none_of(spec.terms.begin(), spec.terms.end(),
+                                 [](const TermShape& t) { return std::holds_alternative<Function>(t); });
+      e_->any_direct = e_->any_direct || spec.direct;
       if (spec.integral) {
         const int resolution = spec.defuzzifier.resolution;
         if (resolution < 1 || resolution > kMaxResolution)
@@ -500,6 +524,60 @@ class Compiler {
     }
   }
 
+  // The plan of each General, unchained block for the direct outputs (detail::DirectEntry).
+  void plan_direct() {
+    const std::size_t n_inputs = model_.inputs.size();
+    for (detail::BlockSpec& block : e_->blocks) {
+      block.planned = block.enabled && block.activation.kind == ActivationKind::General && !block.chained;
+      if (!block.planned) continue;
+      block.all_direct = true;
+      block.group_begin = static_cast<std::uint32_t>(e_->direct_groups.size());
+      for (std::size_t o = 0; o < e_->outputs.size(); ++o) {
+        const detail::OutputSpec& out = e_->outputs[o];
+        detail::DirectGroup group;
+        group.output = static_cast<std::uint32_t>(o);
+        group.begin = static_cast<std::uint32_t>(e_->direct_entries.size());
+        for (std::uint32_t r = block.rule_begin; r < block.rule_begin + block.rule_count; ++r) {
+          const detail::RuleSpec& rule = e_->rules[r];
+          std::vector<Hedge> running;  // the hedges so far, as apply_hedges reads them
+          for (std::uint32_t c = 0; c < rule.consequent_count; ++c) {
+            const detail::ConsequentSpec& cs = e_->consequents[rule.consequent_begin + c];
+            if (!cs.output_enabled) continue;
+            running.insert(running.begin(), e_->hedges.begin() + cs.hedge_begin,
+                           e_->hedges.begin() + cs.hedge_begin + cs.hedge_count);
+            if (o == 0 && !e_->outputs[static_cast<std::size_t>(cs.output)].direct) block.all_direct = false;
+            if (static_cast<std::size_t>(cs.output) != o || !out.direct || !rule.enabled) continue;
+            detail::DirectEntry entry;
+            entry.rule = r;
+            entry.hedge_begin = add_hedges(running);
+            entry.hedge_count = static_cast<std::uint32_t>(running.size());
+            entry.term = cs.term;
+            const TermShape& term = out.terms[static_cast<std::size_t>(cs.term)];
+            if (const auto* constant = std::get_if<Constant>(&term)) {
+              entry.z_kind = detail::WeightedZ::Constant;
+              entry.z = constant->value;
+            } else if (const auto* linear = std::get_if<Linear>(&term)) {
+              // membership_of(Linear): sum of c_i x_i over i < min(inputs, coefficients), plus
+              // the last coefficient when there are more coefficients than inputs.
+              entry.z_kind = detail::WeightedZ::Linear;
+              entry.linear_begin = static_cast<std::uint32_t>(e_->linear_coefficients.size());
+              entry.linear_count =
+                  static_cast<std::uint32_t>(std::min(n_inputs, linear->coefficients.size()));
+              e_->linear_coefficients.insert(e_->linear_coefficients.end(), linear->coefficients.begin(),
+                                             linear->coefficients.begin() + entry.linear_count);
+              entry.linear_constant = linear->coefficients.size() > n_inputs;
+              if (entry.linear_constant) entry.z = linear->coefficients.back();
+            }
+            e_->direct_entries.push_back(entry);
+          }
+        }
+        group.end = static_cast<std::uint32_t>(e_->direct_entries.size());
+        if (group.end > group.begin) e_->direct_groups.push_back(group);
+      }
+      block.group_end = static_cast<std::uint32_t>(e_->direct_groups.size());
+    }
+  }
+
   void layout() {
     std::size_t reals = 0, ints = 0;
     const auto take_reals = [&](std::size_t n) {
@@ -535,6 +613,7 @@ class Compiler {
       out.reals_dynamic = take_reals(out.dynamic_rows * out.padded);
       out.reals_dynamic_right = take_reals(out.samples_right.empty() ? 0 : out.dynamic_rows * out.padded);
       out.reals_combined = take_reals(2 * out.terms.size());  // per term, then compacted
+      out.reals_direct = take_reals(out.direct ? 2 : 0);
     }
     for (detail::ConsequentSpec& c : e_->consequents) {
       const detail::OutputSpec& out = e_->outputs[static_cast<std::size_t>(c.output)];
@@ -542,6 +621,15 @@ class Compiler {
       c.ints_activation_term = static_cast<std::uint32_t>(out.ints_activation_term);
       c.ints_activation_implication = static_cast<std::uint32_t>(out.ints_activation_implication);
       c.ints_activation_count = static_cast<std::uint32_t>(out.ints_activation_count);
+      c.direct = out.direct;
+      c.reals_direct = static_cast<std::uint32_t>(out.reals_direct);
+      const TermShape& term = out.terms[static_cast<std::size_t>(c.term)];
+      if (const auto* constant = std::get_if<Constant>(&term)) {
+        c.z_kind = detail::WeightedZ::Constant;
+        c.z = constant->value;
+      } else if (std::holds_alternative<Linear>(term)) {
+        c.z_kind = detail::WeightedZ::Linear;
+      }
     }
     e_->reals_size = reals;
     e_->integers_size = ints;

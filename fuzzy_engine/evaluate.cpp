@@ -217,6 +217,91 @@ void fold_activation(TNorm implication, SNorm aggregation, double* aggregated, c
   }
 }
 
+// fuzzylite's SmallestOfMaximum, LargestOfMaximum and MeanOfMaximum: one scan with its 1e-6
+// comparisons against the running maximum y_max (which moves only when a sample exceeds it by
+// more than 1e-6: fl_gt; LargestOfMaximum: fl_ge). Blocks of 16 samples whose outcome is
+// known from the block's smallest and largest sample are decided at once: rounding is
+// monotonic, so |y - y_max| for every y of the block lies between the values for the block's
+// extremes. A block entirely below y_max (fl_lt of its largest sample) changes nothing but
+// ends MeanOfMaximum's plateau; a block within 1e-6 of y_max (both extremes fl_eq) continues
+// the plateau; SmallestOfMaximum skips a block without a sample above (not fl_gt of the
+// largest). Blocks with NaN or infinite samples, and all others, are scanned sample by sample.
+// Same result as the plain scan.
+template <DefuzzifierKind kKind>
+__attribute__((always_inline)) inline void scan_maximum(double y, double x, double& y_max, double& x_smallest,
+                                                        double& x_largest, bool& same_plateau) noexcept {
+  if constexpr (kKind == DefuzzifierKind::SmallestOfMaximum) {
+    if (fl_gt(y, y_max)) {
+      y_max = y;
+      x_smallest = x;
+    }
+  } else if constexpr (kKind == DefuzzifierKind::LargestOfMaximum) {
+    if (fl_ge(y, y_max)) {
+      y_max = y;
+      x_largest = x;
+    }
+  } else {
+    if (fl_gt(y, y_max)) {
+      y_max = y;
+      x_smallest = x;
+      x_largest = x;
+      same_plateau = true;
+    } else if (fl_eq(y, y_max) && same_plateau) {
+      x_largest = x;
+    } else if (fl_lt(y, y_max)) {
+      same_plateau = false;
+    }
+  }
+}
+
+template <DefuzzifierKind kKind>
+double of_maximum(const double* y, const double* x, int resolution, double minimum, double maximum) noexcept {
+  constexpr int kBlock = 16;
+  double y_max = -1.0, x_smallest = kKind == DefuzzifierKind::LargestOfMaximum ? maximum : minimum;
+  double x_largest = kKind == DefuzzifierKind::SmallestOfMaximum ? minimum : maximum;
+  bool same_plateau = false;
+  int i = 0;
+  for (; i + kBlock <= resolution; i += kBlock) {
+    // The block's extremes, four lanes at a time, and `finite`: 0 when no sample is NaN or
+    // infinite (y - y is 0 only for finite y).
+    Double4 lo4, hi4, finite4;
+    std::memcpy(&lo4, y + i, sizeof lo4);
+    hi4 = lo4;
+    finite4 = lo4 - lo4;
+    for (int j = 4; j < kBlock; j += 4) {
+      Double4 v;
+      std::memcpy(&v, y + i + j, sizeof v);
+      lo4 = v < lo4 ? v : lo4;
+      hi4 = hi4 < v ? v : hi4;
+      finite4 += v - v;
+    }
+    const double lo = std::min(std::min(lo4[0], lo4[1]), std::min(lo4[2], lo4[3]));
+    const double hi = std::max(std::max(hi4[0], hi4[1]), std::max(hi4[2], hi4[3]));
+    const double finite = (finite4[0] + finite4[1]) + (finite4[2] + finite4[3]);
+    if (finite == 0.0) {  // y_max is never NaN: it starts at -1 and only takes samples above it
+      if (fl_lt(hi, y_max)) {
+        same_plateau = false;
+        continue;
+      }
+      if constexpr (kKind == DefuzzifierKind::SmallestOfMaximum) {
+        if (!fl_gt(hi, y_max)) continue;
+      }
+      if constexpr (kKind == DefuzzifierKind::MeanOfMaximum) {
+        if (std::fabs(lo - y_max) < detail::kMachEps && std::fabs(hi - y_max) < detail::kMachEps) {
+          if (same_plateau) x_largest = x[i + kBlock - 1];
+          continue;
+        }
+      }
+    }
+    for (int j = 0; j < kBlock; ++j)
+      scan_maximum<kKind>(y[i + j], x[i + j], y_max, x_smallest, x_largest, same_plateau);
+  }
+  for (; i < resolution; ++i) scan_maximum<kKind>(y[i], x[i], y_max, x_smallest, x_largest, same_plateau);
+  if constexpr (kKind == DefuzzifierKind::SmallestOfMaximum) return x_smallest;
+  if constexpr (kKind == DefuzzifierKind::LargestOfMaximum) return x_largest;
+  return 0.5 * (x_largest + x_smallest);
+}
+
 // ---- one evaluation -------------------------------------------------------------------------
 
 class Evaluation {
@@ -224,16 +309,25 @@ class Evaluation {
   Evaluation(const CompiledEngine& e, double* reals, std::int32_t* ints) noexcept
       : e_(e), reals_(reals), ints_(ints) {}
 
+  // kDirect: the direct outputs (OutputSpec::direct) sum their activations as the rules fire;
+  // otherwise (a trace) every output lists its activations.
+  template <bool kDirect>
   void run(std::span<const double> inputs, std::span<double> outputs) noexcept {
     set_inputs(inputs);
     fuzzify();
-    for (const OutputSpec& out : e_.outputs) ints_[out.ints_activation_count] = 0;
+    for (const OutputSpec& out : e_.outputs) {
+      ints_[out.ints_activation_count] = 0;
+      if (kDirect && out.direct) {
+        reals_[out.reals_direct] = 0.0;
+        reals_[out.reals_direct + 1] = 0.0;
+      }
+    }
     // (The rules' degrees and fired flags are not cleared: every enabled block writes its
     // rules' degrees before reading them, and only a trace reads the flags; it clears them.)
     for (const detail::BlockSpec& block : e_.blocks)
-      if (block.enabled) activate(block);
+      if (block.enabled) activate<kDirect>(block);
     for (std::size_t o = 0; o < e_.outputs.size(); ++o) {
-      const double value = finish_output(o);
+      const double value = finish_output<kDirect>(o);
       if (o < outputs.size()) outputs[o] = value;
     }
   }
@@ -255,9 +349,44 @@ class Evaluation {
       const double d = in[g.input] - g.mean;
       value[g.slot] = g.height * std::exp((-d * d) / g.denominator);  // NaN input -> NaN, as fuzzylite
     }
-    const std::span<const double> inputs(in, e_.inputs.size());
-    const std::span<const double> outputs = output_values();  // a Function term may read them
-    for (const detail::ShapeSlot& s : e_.shape_slots) value[s.slot] = kernel(s, in[s.input], inputs, outputs);
+    // One dispatch per run of slots of one kind, the formula inlined in the run's loop.
+    for (const detail::SlotRun& run : e_.slot_runs) {
+      const detail::ShapeSlot* begin = e_.shape_slots.data() + run.begin;
+      const detail::ShapeSlot* end = e_.shape_slots.data() + run.end;
+      switch (run.kind) {
+#define FUZZYNAV_CASE(K)                                                \
+  case detail::SlotKind::K:                                             \
+    for (const detail::ShapeSlot* s = begin; s < end; ++s)              \
+      value[s->slot] = kernel<detail::SlotKind::K>(s->p, in[s->input]); \
+    break;
+        FUZZYNAV_CASE(Bell)
+        FUZZYNAV_CASE(Binary)
+        FUZZYNAV_CASE(Concave)
+        FUZZYNAV_CASE(Constant)
+        FUZZYNAV_CASE(Cosine)
+        FUZZYNAV_CASE(GaussianProduct)
+        FUZZYNAV_CASE(PiShape)
+        FUZZYNAV_CASE(Ramp)
+        FUZZYNAV_CASE(Rectangle)
+        FUZZYNAV_CASE(Sigmoid)
+        FUZZYNAV_CASE(SigmoidDifference)
+        FUZZYNAV_CASE(SigmoidProduct)
+        FUZZYNAV_CASE(Spike)
+        FUZZYNAV_CASE(SShape)
+        FUZZYNAV_CASE(Trapezoid)
+        FUZZYNAV_CASE(Triangle)
+        FUZZYNAV_CASE(ZShape)
+#undef FUZZYNAV_CASE
+        case detail::SlotKind::Generic:
+          break;
+      }
+    }
+    if (!e_.generic_slots.empty()) {
+      const std::span<const double> inputs(in, e_.inputs.size());
+      const std::span<const double> outputs = output_values();  // a Function term may read them
+      for (const detail::GenericSlot& g : e_.generic_slots)
+        value[g.slot] = slot_membership(g.shape, in[g.input], inputs, outputs);
+    }
     double* hedged = value + e_.slot_count;
     for (std::size_t h = 0; h < e_.hedged_values.size(); ++h) {
       const detail::HedgedValue& v = e_.hedged_values[h];
@@ -269,52 +398,32 @@ class Evaluation {
     values_have_nan_ = nan;
   }
 
-  // A slot's membership: a switch over the kinds with each formula inline (term_membership.hpp;
-  // bit-identical to fuzzylite's), the rest through the variant.
-  __attribute__((always_inline)) static double kernel(const detail::ShapeSlot& s, double x,
-                                                      std::span<const double> inputs,
-                                                      std::span<const double> outputs) noexcept {
+  // A slot's membership, its kind fixed (term_membership.hpp; bit-identical to fuzzylite's).
+  template <detail::SlotKind kKind>
+  __attribute__((always_inline)) static double kernel(const double* p, double x) noexcept {
     using K = detail::SlotKind;
-    const double* p = s.p;
-    switch (s.kind) {
-      case K::Bell:
-        return detail::membership_of(Bell{p[0], p[1], p[2], p[3]}, x);
-      case K::Binary:
-        return detail::membership_of(Binary{p[0], p[1], p[2]}, x);
-      case K::Concave:
-        return detail::membership_of(Concave{p[0], p[1], p[2]}, x);
-      case K::Constant:
-        return p[0];
-      case K::Cosine:
-        return detail::membership_of(Cosine{p[0], p[1], p[2]}, x);
-      case K::GaussianProduct:
-        return detail::membership_of(GaussianProduct{p[0], p[1], p[2], p[3], p[4]}, x);
-      case K::PiShape:
-        return detail::membership_of(PiShape{p[0], p[1], p[2], p[3], p[4]}, x);
-      case K::Ramp:
-        return detail::membership_of(Ramp{p[0], p[1], p[2]}, x);
-      case K::Rectangle:
-        return detail::membership_of(Rectangle{p[0], p[1], p[2]}, x);
-      case K::Sigmoid:
-        return detail::membership_of(Sigmoid{p[0], p[1], p[2]}, x);
-      case K::SigmoidDifference:
-        return detail::membership_of(SigmoidDifference{p[0], p[1], p[2], p[3], p[4]}, x);
-      case K::SigmoidProduct:
-        return detail::membership_of(SigmoidProduct{p[0], p[1], p[2], p[3], p[4]}, x);
-      case K::Spike:
-        return detail::membership_of(Spike{p[0], p[1], p[2]}, x);
-      case K::SShape:
-        return detail::membership_of(SShape{p[0], p[1], p[2]}, x);
-      case K::Trapezoid:
-        return detail::membership_of(Trapezoid{p[0], p[1], p[2], p[3], p[4]}, x);
-      case K::Triangle:
-        return detail::membership_of(Triangle{p[0], p[1], p[2], p[3]}, x);
-      case K::ZShape:
-        return detail::membership_of(ZShape{p[0], p[1], p[2]}, x);
-      case K::Generic:
-        break;
-    }
-    return slot_membership(s.shape, x, inputs, outputs);
+    if constexpr (kKind == K::Bell) return detail::membership_of(Bell{p[0], p[1], p[2], p[3]}, x);
+    if constexpr (kKind == K::Binary) return detail::membership_of(Binary{p[0], p[1], p[2]}, x);
+    if constexpr (kKind == K::Concave) return detail::membership_of(Concave{p[0], p[1], p[2]}, x);
+    if constexpr (kKind == K::Constant) return p[0];
+    if constexpr (kKind == K::Cosine) return detail::membership_of(Cosine{p[0], p[1], p[2]}, x);
+    if constexpr (kKind == K::GaussianProduct)
+      return detail::membership_of(GaussianProduct{p[0], p[1], p[2], p[3], p[4]}, x);
+    if constexpr (kKind == K::PiShape) return detail::membership_of(PiShape{p[0], p[1], p[2], p[3], p[4]}, x);
+    if constexpr (kKind == K::Ramp) return detail::membership_of(Ramp{p[0], p[1], p[2]}, x);
+    if constexpr (kKind == K::Rectangle) return detail::membership_of(Rectangle{p[0], p[1], p[2]}, x);
+    if constexpr (kKind == K::Sigmoid) return detail::membership_of(Sigmoid{p[0], p[1], p[2]}, x);
+    if constexpr (kKind == K::SigmoidDifference)
+      return detail::membership_of(SigmoidDifference{p[0], p[1], p[2], p[3], p[4]}, x);
+    if constexpr (kKind == K::SigmoidProduct)
+      return detail::membership_of(SigmoidProduct{p[0], p[1], p[2], p[3], p[4]}, x);
+    if constexpr (kKind == K::Spike) return detail::membership_of(Spike{p[0], p[1], p[2]}, x);
+    if constexpr (kKind == K::SShape) return detail::membership_of(SShape{p[0], p[1], p[2]}, x);
+    if constexpr (kKind == K::Trapezoid)
+      return detail::membership_of(Trapezoid{p[0], p[1], p[2], p[3], p[4]}, x);
+    if constexpr (kKind == K::Triangle) return detail::membership_of(Triangle{p[0], p[1], p[2], p[3]}, x);
+    if constexpr (kKind == K::ZShape) return detail::membership_of(ZShape{p[0], p[1], p[2]}, x);
+    return kNaN;
   }
 
   // The membership functions inline (term_membership.hpp), dispatched on the term's type.
@@ -457,6 +566,10 @@ class Evaluation {
   // adds each consequent's term, activated to the degree passed through that consequent's
   // hedges, to its output. The hedged degree carries over to the next consequent: fuzzylite
   // applies consequent hedges to one running degree (docs/engine.md).
+  // kDirect: consequents to direct outputs add to the output's sums here, unless the block's
+  // plan adds them (block.planned: sum_direct); only a trace reads the fired flags (it runs
+  // with kDirect false).
+  template <bool kDirect>
   void trigger(std::size_t r, const detail::BlockSpec& block) noexcept {
     const detail::RuleSpec& rule = e_.rules[r];
     double degree = reals_[e_.reals_rule_degree + r];
@@ -465,12 +578,32 @@ class Evaluation {
     // activation is written in the next free entry either way and counted only if it fires.
     // (The entry exists: an output's list has room for every consequent naming it.)
     const std::int32_t fire = detail::fires(degree) ? 1 : 0;
-    ints_[e_.ints_rule_fired + r] = fire;
+    if (!kDirect) ints_[e_.ints_rule_fired + r] = fire;
     const detail::ConsequentSpec* consequent = e_.consequents.data() + rule.consequent_begin;
     for (std::uint32_t c = 0; c < rule.consequent_count; ++c, ++consequent) {
       if (!consequent->output_enabled) continue;
       degree = apply_hedges(degree, consequent->hedge_begin, consequent->hedge_count);
       std::int32_t& counter = ints_[consequent->ints_activation_count];
+      if (kDirect && consequent->direct) {
+        if (block.planned) {  // sum_direct adds it; the hedges carry over all the same
+          continue;
+        }
+        // fuzzylite's WeightedAverage/WeightedSum: sum += w * z, weights += w over the
+        // activations in order. Adding +0.0 for a rule that does not fire changes nothing (the
+        // sums start at +0.0 and are never -0.0).
+        double* sums = reals_ + consequent->reals_direct;
+        if (consequent->z_kind == detail::WeightedZ::Constant) {
+          const double wz = degree * consequent->z;
+          sums[0] += fire ? wz : 0.0;
+          sums[1] += fire ? degree : 0.0;
+        } else if (fire) {
+          const OutputSpec& out = e_.outputs[static_cast<std::size_t>(consequent->output)];
+          sums[0] += degree * weighted_z(out, consequent->term, degree);
+          sums[1] += degree;
+        }
+        counter += fire;
+        continue;
+      }
       const auto count = static_cast<std::size_t>(counter);
       reals_[consequent->reals_activation_degree + count] = degree;
       ints_[consequent->ints_activation_term + count] = consequent->term;
@@ -479,6 +612,63 @@ class Evaluation {
     }
   }
 
+  // The block's consequents to direct outputs (detail::DirectEntry), output by output, the
+  // sums and the count in registers: sum += w * z, weights += w for each rule that fires, in
+  // rule order (fuzzylite's WeightedAverage/WeightedSum over the activations in order). Adding
+  // +0.0 for a rule that does not fire changes nothing (the sums start at +0.0 and are never
+  // -0.0), so Constant and Linear terms are added without a branch.
+  void sum_direct(const detail::BlockSpec& block) noexcept {
+    const double* degrees = reals_ + e_.reals_rule_degree;
+    const double* in = reals_ + e_.reals_inputs;
+    const double* coefficients = e_.linear_coefficients.data();
+    for (std::uint32_t g = block.group_begin; g < block.group_end; ++g) {
+      const detail::DirectGroup& group = e_.direct_groups[g];
+      const OutputSpec& out = e_.outputs[group.output];
+      double* sums = reals_ + out.reals_direct;
+      std::int32_t& counter = ints_[out.ints_activation_count];
+      double sum = sums[0], weights = sums[1];
+      std::int32_t count = counter;
+      const detail::DirectEntry* entry = e_.direct_entries.data() + group.begin;
+      const detail::DirectEntry* const end = e_.direct_entries.data() + group.end;
+      for (; entry < end; ++entry) {
+        const double rule_degree = degrees[entry->rule];
+        const bool fire = detail::fires(rule_degree);
+        const double w = entry->hedge_count == 0
+                             ? rule_degree
+                             : apply_hedges(rule_degree, entry->hedge_begin, entry->hedge_count);
+        count += fire ? 1 : 0;
+        double z;
+        switch (entry->z_kind) {
+          case detail::WeightedZ::Constant:
+            z = entry->z;
+            break;
+          case detail::WeightedZ::Linear: {
+            // membership_of(Linear) term by term, in its order.
+            const double* c = coefficients + entry->linear_begin;
+            double result = 0.0;
+            for (std::uint32_t i = 0; i < entry->linear_count; ++i) result += c[i] * in[i];
+            if (entry->linear_constant) result += entry->z;
+            z = result;
+            break;
+          }
+          default:
+            if (fire) {
+              sum += w * weighted_z(out, entry->term, w);
+              weights += w;
+            }
+            continue;
+        }
+        const double wz = w * z;
+        sum += fire ? wz : 0.0;
+        weights += fire ? w : 0.0;
+      }
+      sums[0] = sum;
+      sums[1] = weights;
+      counter = count;
+    }
+  }
+
+  template <bool kDirect>
   void activate(const detail::BlockSpec& block) noexcept {
     const std::size_t begin = block.rule_begin, end = begin + block.rule_count;
     const Activation& activation = block.activation;
@@ -487,7 +677,7 @@ class Evaluation {
         if (block.chained) {  // a rule may read what the rules before it activated
           for (std::size_t r = begin; r < end; ++r) {
             compute(r, block);
-            trigger(r, block);
+            trigger<kDirect>(r, block);
           }
           return;
         }
@@ -497,7 +687,9 @@ class Evaluation {
         } else {
           for (std::size_t r = begin; r < end; ++r) compute(r, block);
         }
-        for (std::size_t r = begin; r < end; ++r) trigger(r, block);
+        if (!(kDirect && block.all_direct))
+          for (std::size_t r = begin; r < end; ++r) trigger<kDirect>(r, block);
+        if (kDirect) sum_direct(block);
         return;
       case ActivationKind::First:
       case ActivationKind::Last: {
@@ -508,7 +700,7 @@ class Evaluation {
           const double degree = compute(r, block);
           if (activated < activation.number_of_rules && detail::fires(degree) &&
               fl_ge(degree, activation.threshold)) {
-            trigger(r, block);
+            trigger<kDirect>(r, block);
             ++activated;
           }
         }
@@ -532,7 +724,7 @@ class Evaluation {
           }
         }
         for (int activated = 0; size > 0 && activated < activation.number_of_rules; ++activated) {
-          trigger(static_cast<std::size_t>(heap[0]), block);
+          trigger<kDirect>(static_cast<std::size_t>(heap[0]), block);
           std::pop_heap(heap, heap + size, before);
           --size;
         }
@@ -543,14 +735,14 @@ class Evaluation {
         for (std::size_t r = begin; r < end; ++r) sum += compute(r, block);
         for (std::size_t r = begin; r < end; ++r) {
           reals_[e_.reals_rule_degree + r] /= sum;
-          trigger(r, block);
+          trigger<kDirect>(r, block);
         }
         return;
       }
       case ActivationKind::Threshold: {
         for (std::size_t r = begin; r < end; ++r) {
           const double degree = compute(r, block);
-          if (passes(degree, activation.comparison, activation.threshold)) trigger(r, block);
+          if (passes(degree, activation.comparison, activation.threshold)) trigger<kDirect>(r, block);
         }
         return;
       }
@@ -711,77 +903,47 @@ class Evaluation {
         }
         return (left_area * x_right + right_area * x_left) / (left_area + right_area);
       }
-      case DefuzzifierKind::SmallestOfMaximum: {
-        double y_max = -1.0, x_smallest = out.minimum;
-        for (int i = 0; i < resolution; ++i)
-          if (fl_gt(y[i], y_max)) {
-            y_max = y[i];
-            x_smallest = x[i];
-          }
-        return x_smallest;
-      }
-      case DefuzzifierKind::LargestOfMaximum: {
-        double y_max = -1.0, x_largest = out.maximum;
-        for (int i = 0; i < resolution; ++i)
-          if (fl_ge(y[i], y_max)) {
-            y_max = y[i];
-            x_largest = x[i];
-          }
-        return x_largest;
-      }
-      case DefuzzifierKind::MeanOfMaximum: {
-        double y_max = -1.0, x_smallest = out.minimum, x_largest = out.maximum;
-        bool same_plateau = false;
-        for (int i = 0; i < resolution; ++i) {
-          if (fl_gt(y[i], y_max)) {
-            y_max = y[i];
-            x_smallest = x[i];
-            x_largest = x[i];
-            same_plateau = true;
-          } else if (fl_eq(y[i], y_max) && same_plateau) {
-            x_largest = x[i];
-          } else if (fl_lt(y[i], y_max)) {
-            same_plateau = false;
-          }
-        }
-        return 0.5 * (x_largest + x_smallest);
-      }
+      case DefuzzifierKind::SmallestOfMaximum:
+        return of_maximum<DefuzzifierKind::SmallestOfMaximum>(y, x, resolution, out.minimum, out.maximum);
+      case DefuzzifierKind::LargestOfMaximum:
+        return of_maximum<DefuzzifierKind::LargestOfMaximum>(y, x, resolution, out.minimum, out.maximum);
+      case DefuzzifierKind::MeanOfMaximum:
+        return of_maximum<DefuzzifierKind::MeanOfMaximum>(y, x, resolution, out.minimum, out.maximum);
       default:
         return kNaN;
     }
   }
 
-  double defuzzify_weighted(const OutputSpec& out, std::size_t count) noexcept {
+  // The value z of activated term `t` of a weighted output at activation degree w. Automatic:
+  // each term by its own type, as fuzzylite does (checked by experiment): Constant and Linear
+  // terms give their value, the others their Tsukamoto value. tsukamoto() of a Constant or
+  // Linear term is its value, so Automatic is Tsukamoto.
+  double weighted_z(const OutputSpec& out, std::int32_t t, double w) const noexcept {
+    const TermShape& shape = out.terms[static_cast<std::size_t>(t)];
+    const std::span<const double> inputs(reals_ + e_.reals_inputs, e_.inputs.size());
+    // Constant and Linear terms (the common Takagi-Sugeno case) are their value either way.
+    if (const auto* constant = std::get_if<Constant>(&shape)) return constant->value;
+    if (const auto* linear = std::get_if<Linear>(&shape)) return detail::membership_of(*linear, inputs);
+    const std::span<const double> outputs = output_values();
+    return out.defuzzifier.weighted_type == WeightedType::TakagiSugeno
+               ? slot_membership(shape, w, inputs, outputs)
+               : tsukamoto(shape, w, out.minimum, out.maximum, inputs, outputs);
+  }
+
+  double defuzzify_weighted(const OutputSpec& out, std::size_t count) const noexcept {
     const double* degree = reals_ + out.reals_activation_degree;
     const std::int32_t* term = ints_ + out.ints_activation_term;
-    const std::span<const double> inputs(reals_ + e_.reals_inputs, e_.inputs.size());
-    const std::span<const double> outputs = output_values();
-    // Automatic: each term by its own type, as fuzzylite does (checked by experiment): Constant
-    // and Linear terms give their value, the others their Tsukamoto value. tsukamoto() of a
-    // Constant or Linear term is its value, so Automatic is Tsukamoto.
-    WeightedType type = out.defuzzifier.weighted_type;
-    if (type == WeightedType::Automatic) type = WeightedType::Tsukamoto;
     double sum = 0.0, weights = 0.0;
     for (std::size_t k = 0; k < count; ++k) {
       const double w = degree[k];
-      const TermShape& shape = out.terms[static_cast<std::size_t>(term[k])];
-      double z;
-      // Constant and Linear terms (the common Takagi-Sugeno case) are their value either way.
-      if (const auto* constant = std::get_if<Constant>(&shape))
-        z = constant->value;
-      else if (const auto* linear = std::get_if<Linear>(&shape))
-        z = detail::membership_of(*linear, inputs);
-      else
-        z = type == WeightedType::TakagiSugeno
-                ? slot_membership(shape, w, inputs, outputs)
-                : tsukamoto(shape, w, out.minimum, out.maximum, inputs, outputs);
-      sum += w * z;
+      sum += w * weighted_z(out, term[k], w);
       weights += w;
     }
     return out.defuzzifier.kind == DefuzzifierKind::WeightedSum ? sum : sum / weights;
   }
 
   // fuzzylite's OutputVariable::defuzzify.
+  template <bool kDirect>
   double finish_output(std::size_t o) noexcept {
     const OutputSpec& out = e_.outputs[o];
     double& last = reals_[e_.reals_last_value + o];
@@ -791,7 +953,12 @@ class Evaluation {
     const auto count = static_cast<std::size_t>(ints_[out.ints_activation_count]);
     double result;
     if (count > 0 && out.has_defuzzifier) {
-      result = out.integral ? defuzzify_integral(out, count) : defuzzify_weighted(out, count);
+      if (kDirect && out.direct) {
+        const double* sums = reals_ + out.reals_direct;
+        result = out.defuzzifier.kind == DefuzzifierKind::WeightedSum ? sums[0] : sums[0] / sums[1];
+      } else {
+        result = out.integral ? defuzzify_integral(out, count) : defuzzify_weighted(out, count);
+      }
     } else {
       result = out.lock_previous && previous == previous ? previous : out.default_value;
     }
@@ -821,7 +988,7 @@ void evaluate(const Engine& engine, std::span<const double> inputs, Workspace& w
     detail::evaluate_matlab(e, reals, ints, inputs, outputs);
     return;
   }
-  Evaluation(e, reals, ints).run(inputs, outputs);
+  Evaluation(e, reals, ints).run<true>(inputs, outputs);
 }
 
 std::size_t evaluate_batch(const Engine& engine, std::span<const double> inputs, Workspace& workspace,
@@ -843,7 +1010,7 @@ std::size_t evaluate_batch(const Engine& engine, std::span<const double> inputs,
   }
   Evaluation evaluation(e, reals, ints);
   for (std::size_t r = 0; r < rows; ++r)
-    evaluation.run(inputs.subspan(r * ni, ni), outputs.subspan(r * no, no));
+    evaluation.run<true>(inputs.subspan(r * ni, ni), outputs.subspan(r * no, no));
   return rows;
 }
 
@@ -860,7 +1027,13 @@ void evaluate(const Engine& engine, std::span<const double> inputs, Workspace& w
     std::int32_t* ints = WorkspaceAccess::integers(workspace);
     std::fill(ints + e.ints_rule_fired, ints + e.ints_rule_fired + e.rules.size(), 0);
   }
-  evaluate(engine, inputs, workspace, values);
+  if (workspace.belongs_to(engine) && engine.compiled().semantics == Semantics::Fuzzylite) {
+    // Through the activation lists (which the trace reports), not the direct sums.
+    Evaluation(engine.compiled(), WorkspaceAccess::reals(workspace), WorkspaceAccess::integers(workspace))
+        .run<false>(inputs, values);
+  } else {
+    evaluate(engine, inputs, workspace, values);
+  }
   std::copy_n(values.begin(), std::min(values.size(), outputs.size()), outputs.begin());
   trace = Trace{};
   if (!workspace.belongs_to(engine)) return;

@@ -26,8 +26,9 @@ struct GaussianSlot {
   double mean = 0.0, denominator = 1.0, height = 1.0;  // denominator = 2 sd^2, as fuzzylite computes it
 };
 // The other terms by kind, their parameters in `p` (the type's fields in declaration order,
-// height last), so that fuzzification switches on the kind and inlines the formula; Discrete,
-// Linear and Function terms (Generic) go through `shape`.
+// height last). The compiler sorts them by kind into runs (SlotRun), so that fuzzification
+// switches once per run and the formula is inlined in a loop over the run; Discrete, Linear
+// and Function terms (Generic) are GenericSlots, through the variant.
 enum class SlotKind : std::uint8_t {
   Generic,
   Bell,
@@ -52,8 +53,20 @@ struct ShapeSlot {
   std::int32_t input = 0, slot = 0;
   SlotKind kind = SlotKind::Generic;
   double p[6] = {0, 0, 0, 0, 0, 0};
+};
+struct SlotRun {
+  SlotKind kind = SlotKind::Generic;
+  std::uint32_t begin = 0, end = 0;  // into CompiledEngine::shape_slots
+};
+struct GenericSlot {
+  std::int32_t input = 0, slot = 0;
   TermShape shape;
 };
+
+// How a weighted defuzzifier (WeightedAverage, WeightedSum) gets a consequent term's value z:
+// a Constant's value (known at compile time), a Linear term over the inputs, or the term's
+// TakagiSugeno membership / Tsukamoto value at the activation degree.
+enum class WeightedZ : std::uint8_t { Constant, Linear, Other };
 
 // The values the antecedents read ("values", one array): first every slot's membership
 // degree, then each distinct (slot, hedges) combination with its hedges applied (hedges apply
@@ -88,9 +101,35 @@ struct ConsequentSpec {
   std::int32_t output = 0, term = 0;
   std::uint32_t hedge_begin = 0, hedge_count = 0;
   bool output_enabled = true;
+  // `direct`: the output is weighted-defuzzified straight from the rules (OutputSpec::direct):
+  // the activation goes into its sums of w * z and w instead of the activation list.
+  bool direct = false;
+  WeightedZ z_kind = WeightedZ::Other;
+  double z = 0.0;                  // WeightedZ::Constant: the value
+  std::uint32_t reals_direct = 0;  // the output's sums (OutputSpec::reals_direct)
   // The output's activation list in the workspace (copied from its OutputSpec).
   std::uint32_t reals_activation_degree = 0, ints_activation_term = 0, ints_activation_implication = 0,
                 ints_activation_count = 0;
+};
+
+// A consequent of a General, unchained block to a direct output (OutputSpec::direct), as the
+// block's plan adds it: after the block's rule degrees are known, the entries of each output
+// are summed in registers (rule order, which is fuzzylite's activation order). `hedges`: every
+// hedge applied to the running degree up to this consequent (fuzzylite applies consequent
+// hedges to one running degree), ready for apply_hedges.
+struct DirectEntry {
+  std::uint32_t rule = 0;
+  std::uint32_t hedge_begin = 0, hedge_count = 0;
+  WeightedZ z_kind = WeightedZ::Other;
+  std::int32_t term = 0;
+  double z = 0.0;  // Constant: the value; Linear: the constant coefficient (when present), else 0
+  std::uint32_t linear_begin = 0, linear_count = 0;  // Linear: into CompiledEngine::linear_coefficients
+  bool linear_constant = false;                      // Linear: has one coefficient more than inputs
+};
+// One output's entries of one block.
+struct DirectGroup {
+  std::uint32_t output = 0;
+  std::uint32_t begin = 0, end = 0;  // into CompiledEngine::direct_entries
 };
 
 struct RuleSpec {
@@ -117,6 +156,10 @@ struct BlockSpec {
   // A rule reads an output variable: General activation then computes and triggers rule by
   // rule, as fuzzylite does (a later rule sees what an earlier one activated).
   bool chained = false;
+  // General and unchained: the consequents to direct outputs are planned as DirectGroups
+  // [group_begin, group_end); `all_direct`: no other consequent (nothing to trigger).
+  bool planned = false, all_direct = false;
+  std::uint32_t group_begin = 0, group_end = 0;
 };
 
 struct OutputSpec {
@@ -151,6 +194,13 @@ struct OutputSpec {
   bool combine_by_term = false;
   TNorm combined_implication = TNorm::Minimum;
 
+  // Weighted defuzzifier without Function terms, in an engine without chained inference: the
+  // rules add each activation's w * z and w to two running sums (in activation order, as
+  // fuzzylite's WeightedAverage adds them), nothing is listed or dispatched per activation.
+  // A trace evaluates through the lists instead (it reports the activations).
+  bool direct = false;
+  std::size_t reals_direct = 0;  // [2]: sum of w * z, sum of w
+
   // Workspace layout.
   std::size_t activation_capacity = 0;
   std::size_t reals_activation_degree = 0;  // [activation_capacity]
@@ -176,7 +226,9 @@ struct CompiledEngine {
   MatlabData matlab;  // Semantics::Matlab only
   std::vector<InputSpec> inputs;
   std::vector<GaussianSlot> gaussian_slots;
-  std::vector<ShapeSlot> shape_slots;
+  std::vector<ShapeSlot> shape_slots;  // sorted by kind
+  std::vector<SlotRun> slot_runs;
+  std::vector<GenericSlot> generic_slots;
   std::size_t slot_count = 0;
   std::vector<HedgedValue> hedged_values;         // values [slot_count, slot_count + hedged)
   std::vector<double> constants;                  // values [slot_count + hedged, ...)
@@ -192,6 +244,10 @@ struct CompiledEngine {
   std::vector<BlockSpec> blocks;
   std::vector<OutputSpec> outputs;
   std::size_t max_stack = 1;
+  bool any_direct = false;  // some output is OutputSpec::direct
+  std::vector<DirectEntry> direct_entries;
+  std::vector<DirectGroup> direct_groups;
+  std::vector<double> linear_coefficients;
 
   // Workspace layout.
   std::size_t reals_size = 0, integers_size = 0;

@@ -100,3 +100,39 @@ TEST_CASE("evaluate_batch: lock-previous carries over, short buffers, foreign wo
   fz::evaluate_batch(engine, inputs, foreign, nan_out);
   for (double v : nan_out) CHECK(std::isnan(v));
 }
+
+// evaluate() sums the activations of weighted outputs as the rules fire (no activation lists);
+// a trace goes through the lists (it reports them). Both must give the same bits, including
+// lock-previous state carried over from one evaluation to the next.
+TEST_CASE("evaluate with and without a trace: the same outputs", "[engine][batch]") {
+  Rng rng(2026122107);
+  int compared = 0;
+  for (int i = 0; i < 300; ++i) {
+    fuzzynav::test::RandomEngineOptions options;
+    options.chained = i % 3 == 1;
+    options.functions = i % 3 == 2;
+    fz::EngineModel model = fuzzynav::test::random_engine(rng, options);
+    if (i % 2 == 0)
+      for (auto& out : model.outputs) out.lock_previous = true;
+    INFO("engine #" << i);
+    const fz::Engine engine = fz::compile(model);
+    const std::size_t no = engine.output_count();
+    fz::Workspace plain(engine), traced(engine);
+    std::vector<double> expected(no), got(no, 12345.0);
+    for (int r = 0; r < 6; ++r) {
+      std::vector<double> x = fuzzynav::test::random_inputs(rng, model);
+      if (r == 3)
+        for (double& v : x) v = std::numeric_limits<double>::quiet_NaN();
+      fz::evaluate(engine, x, plain, expected);
+      fz::Trace trace;
+      fz::evaluate(engine, x, traced, got, trace);
+      for (std::size_t o = 0; o < no; ++o) {
+        ++compared;
+        if (!same(expected[o], got[o]))
+          FAIL("evaluation " << r << " output " << o << ": " << expected[o] << " vs " << got[o]);
+        CHECK(same(trace.outputs[o].value, expected[o]));
+      }
+    }
+  }
+  CHECK(compared > 1000);
+}
