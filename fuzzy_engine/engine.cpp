@@ -520,6 +520,7 @@ class Compiler {
       if (implication == TNorm::Minimum || implication == TNorm::AlgebraicProduct) {
         spec.combine_by_term = true;
         spec.combined_implication = implication;
+        spec.planned_combine = output_values_.empty();
       }
     }
   }
@@ -545,8 +546,11 @@ class Compiler {
             if (!cs.output_enabled) continue;
             running.insert(running.begin(), e_->hedges.begin() + cs.hedge_begin,
                            e_->hedges.begin() + cs.hedge_begin + cs.hedge_count);
-            if (o == 0 && !e_->outputs[static_cast<std::size_t>(cs.output)].direct) block.all_direct = false;
-            if (static_cast<std::size_t>(cs.output) != o || !out.direct || !rule.enabled) continue;
+            const detail::OutputSpec& target = e_->outputs[static_cast<std::size_t>(cs.output)];
+            if (o == 0 && !target.direct && !target.planned_combine) block.all_direct = false;
+            if (static_cast<std::size_t>(cs.output) != o || !(out.direct || out.planned_combine) ||
+                !rule.enabled)
+              continue;
             detail::DirectEntry entry;
             entry.rule = r;
             entry.hedge_begin = add_hedges(running);
@@ -622,6 +626,8 @@ class Compiler {
       c.ints_activation_implication = static_cast<std::uint32_t>(out.ints_activation_implication);
       c.ints_activation_count = static_cast<std::uint32_t>(out.ints_activation_count);
       c.direct = out.direct;
+      c.combine = out.planned_combine;
+      c.reals_combined = static_cast<std::uint32_t>(out.reals_combined);
       c.reals_direct = static_cast<std::uint32_t>(out.reals_direct);
       const TermShape& term = out.terms[static_cast<std::size_t>(c.term)];
       if (const auto* constant = std::get_if<Constant>(&term)) {

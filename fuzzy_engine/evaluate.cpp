@@ -321,6 +321,8 @@ class Evaluation {
         reals_[out.reals_direct] = 0.0;
         reals_[out.reals_direct + 1] = 0.0;
       }
+      if (kDirect && out.planned_combine)  // -inf: not activated
+        std::fill(reals_ + out.reals_combined, reals_ + out.reals_combined + out.terms.size(), -kInf);
     }
     // (The rules' degrees and fired flags are not cleared: every enabled block writes its
     // rules' degrees before reading them, and only a trace reads the flags; it clears them.)
@@ -584,6 +586,15 @@ class Evaluation {
       if (!consequent->output_enabled) continue;
       degree = apply_hedges(degree, consequent->hedge_begin, consequent->hedge_count);
       std::int32_t& counter = ints_[consequent->ints_activation_count];
+      if (kDirect && consequent->combine) {
+        if (!block.planned) {  // (else sum_direct combines it)
+          const OutputSpec& out = e_.outputs[static_cast<std::size_t>(consequent->output)];
+          double& c = reals_[consequent->reals_combined + static_cast<std::size_t>(consequent->term)];
+          c = std::max(c, combined_degree(out, degree, fire != 0));
+          counter += fire;
+        }
+        continue;
+      }
       if (kDirect && consequent->direct) {
         if (block.planned) {  // sum_direct adds it; the hedges carry over all the same
           continue;
@@ -617,6 +628,15 @@ class Evaluation {
   // rule order (fuzzylite's WeightedAverage/WeightedSum over the activations in order). Adding
   // +0.0 for a rule that does not fire changes nothing (the sums start at +0.0 and are never
   // -0.0), so Constant and Linear terms are added without a branch.
+  // What an activation of degree `degree` contributes to its term's combined degree
+  // (aggregate(): max over the term's activations; -inf: none): fuzzylite's min ignores a NaN
+  // degree (the row unclipped: +inf); a product with it is NaN, which its max ignores.
+  static double combined_degree(const OutputSpec& out, double degree, bool fire) noexcept {
+    const bool product = out.combined_implication == TNorm::AlgebraicProduct;
+    const double d = degree != degree ? (product ? -kInf : kInf) : degree;
+    return fire ? d : -kInf;
+  }
+
   void sum_direct(const detail::BlockSpec& block) noexcept {
     const double* degrees = reals_ + e_.reals_rule_degree;
     const double* in = reals_ + e_.reals_inputs;
@@ -624,8 +644,25 @@ class Evaluation {
     for (std::uint32_t g = block.group_begin; g < block.group_end; ++g) {
       const detail::DirectGroup& group = e_.direct_groups[g];
       const OutputSpec& out = e_.outputs[group.output];
-      double* sums = reals_ + out.reals_direct;
       std::int32_t& counter = ints_[out.ints_activation_count];
+      if (out.planned_combine) {  // the per-term degrees (aggregate's combine_by_term)
+        double* combined = reals_ + out.reals_combined;
+        std::int32_t count = counter;
+        for (std::uint32_t k = group.begin; k < group.end; ++k) {
+          const detail::DirectEntry& entry = e_.direct_entries[k];
+          const double rule_degree = degrees[entry.rule];
+          const bool fire = detail::fires(rule_degree);
+          const double w = entry.hedge_count == 0
+                               ? rule_degree
+                               : apply_hedges(rule_degree, entry.hedge_begin, entry.hedge_count);
+          double& c = combined[static_cast<std::size_t>(entry.term)];
+          c = std::max(c, combined_degree(out, w, fire));
+          count += fire ? 1 : 0;
+        }
+        counter = count;
+        continue;
+      }
+      double* sums = reals_ + out.reals_direct;
       double sum = sums[0], weights = sums[1];
       std::int32_t count = counter;
       const detail::DirectEntry* entry = e_.direct_entries.data() + group.begin;
@@ -811,6 +848,7 @@ class Evaluation {
 
   // The aggregated fuzzy set at the sample points of `samples` (out.samples, or for the
   // Bisector out.samples_right), into `aggregated`; on the fast path also the Centroid's sums.
+  template <bool kDirect>
   void aggregate(const OutputSpec& out, std::size_t count, const double* samples, double* aggregated,
                  double& weighted_sum, double& sum, bool& have_sums) noexcept {
     const double* degree = reals_ + out.reals_activation_degree;
@@ -824,15 +862,17 @@ class Evaluation {
       std::size_t fired_count = 0;
       const bool product = out.combined_implication == TNorm::AlgebraicProduct;
       const std::size_t terms = out.terms.size();
-      for (std::size_t t = 0; t < terms; ++t) combined[t] = -kInf;  // -inf: not activated
-      for (std::size_t k = 0; k < count; ++k) {
-        double d = degree[k];
-        if (d != d) {
-          if (product) continue;
-          d = kInf;
+      if (!(kDirect && out.planned_combine)) {  // (else the rules combined them already)
+        for (std::size_t t = 0; t < terms; ++t) combined[t] = -kInf;  // -inf: not activated
+        for (std::size_t k = 0; k < count; ++k) {
+          double d = degree[k];
+          if (d != d) {
+            if (product) continue;
+            d = kInf;
+          }
+          double& c = combined[static_cast<std::size_t>(term[k])];
+          c = std::max(c, d);
         }
-        double& c = combined[static_cast<std::size_t>(term[k])];
-        c = std::max(c, d);
       }
       // The activated terms' sample rows and degrees, compacted for the kernel.
       const double** fired_rows = fired_rows_;
@@ -867,11 +907,13 @@ class Evaluation {
                       row(out, samples, term[k]), degree[k], n);
   }
 
+  template <bool kDirect>
   double defuzzify_integral(const OutputSpec& out, std::size_t count) noexcept {
     if (!out.finite_range) return kNaN;
     double weighted_sum = 0.0, sum = 0.0;
     bool have_sums = false;
-    aggregate(out, count, out.samples.data(), reals_ + out.reals_aggregated, weighted_sum, sum, have_sums);
+    aggregate<kDirect>(out, count, out.samples.data(), reals_ + out.reals_aggregated, weighted_sum, sum,
+                       have_sums);
     const double* y = reals_ + out.reals_aggregated;
     const int resolution = out.resolution;
     const double* x = out.x.data();
@@ -887,7 +929,8 @@ class Evaluation {
         double unused_sum = 0.0, unused_weighted = 0.0;
         bool unused = false;
         double* y_right = reals_ + out.reals_aggregated_right;
-        aggregate(out, count, out.samples_right.data(), y_right, unused_weighted, unused_sum, unused);
+        aggregate<kDirect>(out, count, out.samples_right.data(), y_right, unused_weighted, unused_sum,
+                           unused);
         int left = 0, right = 0;
         double left_area = 0.0, right_area = 0.0, x_left = out.minimum, x_right = out.maximum;
         for (int counter = resolution; counter-- > 0;) {
@@ -957,7 +1000,7 @@ class Evaluation {
         const double* sums = reals_ + out.reals_direct;
         result = out.defuzzifier.kind == DefuzzifierKind::WeightedSum ? sums[0] : sums[0] / sums[1];
       } else {
-        result = out.integral ? defuzzify_integral(out, count) : defuzzify_weighted(out, count);
+        result = out.integral ? defuzzify_integral<kDirect>(out, count) : defuzzify_weighted(out, count);
       }
     } else {
       result = out.lock_previous && previous == previous ? previous : out.default_value;

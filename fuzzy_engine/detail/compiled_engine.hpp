@@ -107,6 +107,10 @@ struct ConsequentSpec {
   WeightedZ z_kind = WeightedZ::Other;
   double z = 0.0;                  // WeightedZ::Constant: the value
   std::uint32_t reals_direct = 0;  // the output's sums (OutputSpec::reals_direct)
+  // `combine`: the output combines its activations by term (OutputSpec::planned_combine): the
+  // activation goes straight into the output's per-term degree.
+  bool combine = false;
+  std::uint32_t reals_combined = 0;
   // The output's activation list in the workspace (copied from its OutputSpec).
   std::uint32_t reals_activation_degree = 0, ints_activation_term = 0, ints_activation_implication = 0,
                 ints_activation_count = 0;
@@ -193,6 +197,9 @@ struct OutputSpec {
   // non-negative samples: activations of one term combine into one degree first (exact).
   bool combine_by_term = false;
   TNorm combined_implication = TNorm::Minimum;
+  // combine_by_term in an engine without chained inference: the rules write the per-term
+  // degrees directly (no activation lists; a trace still goes through the lists).
+  bool planned_combine = false;
 
   // Weighted defuzzifier without Function terms, in an engine without chained inference: the
   // rules add each activation's w * z and w to two running sums (in activation order, as
