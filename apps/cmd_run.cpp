@@ -16,7 +16,6 @@
 #include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "dsl/diagnostic.hpp"
-#include "experiment/inputs.hpp"
 #include "fuzzy_engine/engine.hpp"
 #include "sim/output.hpp"
 #include "sim/run_output.hpp"
@@ -37,16 +36,6 @@ std::string format_number(double value, const char* format) {
 
 }  // namespace
 
-sim::RunSetup PreparedRun::setup(const sim::Scenario* with) const {
-  sim::RunSetup s;
-  s.scenario = with != nullptr ? with : &scenario;
-  s.world = world.get();
-  s.vehicle = &loaded.vehicle;
-  s.navigator = loaded.navigator.get();
-  s.navigation = loaded.navigation.get();
-  return s;
-}
-
 void check_overrides(const RunOverrides& o) {
   if (!o.controller.empty()) {
     const auto names = sim::controller_names();
@@ -62,42 +51,13 @@ void check_overrides(const RunOverrides& o) {
 std::optional<sim::Scenario> load_resolved_scenario(const std::string& path, const RunOverrides& o,
                                                     std::ostream& err) {
   check_overrides(o);
-  sim::ScenarioLoad load = sim::load_scenario(path);
-  err << dsl::format(load.diagnostics);
-  if (!load.scenario) return std::nullopt;
-  sim::Scenario scenario = std::move(*load.scenario);
-  for (const auto& [name, kind] : sim::controller_names())
-    if (name == o.controller) scenario.controller = kind;
-  // Engine, integrator, navigator, rulebase and vehicle as sweep and bench resolve them.
-  if (!experiment::resolve_run_inputs(scenario, {o.rulebase, o.navigator, o.vehicle, o.engine, o.integrator},
-                                      err))
-    return std::nullopt;
-  if (o.mu) sim::apply_mu_override(scenario, *o.mu);
-  return scenario;
+  return experiment::load_resolved_scenario(path, o, err);
 }
 
 std::optional<PreparedRun> prepare_run(const std::string& scenario_path, const RunOverrides& o,
                                        std::ostream& err) {
-  std::optional<sim::Scenario> scenario = load_resolved_scenario(scenario_path, o, err);
-  if (!scenario) return std::nullopt;
-  PreparedRun p;
-  p.scenario = std::move(*scenario);
-  std::optional<LoadedNavigator> loaded =
-      load_navigator({scenario_path, "scenario", p.scenario.vehicle, p.scenario.rulebase,
-                      p.scenario.navigator, std::string(sim::name_of(p.scenario.engine))},
-                     err);
-  if (!loaded) return std::nullopt;
-  p.loaded = std::move(*loaded);
-  p.loaded.vehicle.time_step = p.scenario.timing.physics_step;
-  p.world = std::make_unique<sim::World>(p.scenario);
-  // A start inside a solid or a target inside an obstacle: refused here, where the vehicle's
-  // footprint is known, at the scenario's `start` / `target`.
-  const auto placement = sim::placement_errors(p.scenario, *p.world, sim::footprint_of(p.loaded.vehicle));
-  for (const sim::PlacementError& e : placement)
-    err << dsl::format(sim::scenario_error_at(scenario_path, e.pointer, e.message));
-  if (!placement.empty()) return std::nullopt;
-  p.regions = sim::regions_from_metadata(p.scenario);
-  return p;
+  check_overrides(o);
+  return experiment::prepare_run(scenario_path, o, err);
 }
 
 std::string outcome_line(const sim::Metrics& m) {
@@ -125,13 +85,14 @@ struct RunCommandOptions {
 
 int run_command(const RunCommandOptions& o) {
   if (o.dump_scenario) {
-    const std::optional<sim::Scenario> scenario = load_resolved_scenario(o.scenario, o.overrides, std::cerr);
+    const std::optional<sim::Scenario> scenario =
+        app::load_resolved_scenario(o.scenario, o.overrides, std::cerr);
     if (!scenario) return kFailure;
     std::cout << sim::to_json_text(*scenario);
     return kSuccess;
   }
   if (o.out.empty() && !o.dump_navigator) throw UsageError{"--out DIR is required (or --dump-scenario)"};
-  const std::optional<PreparedRun> prepared = prepare_run(o.scenario, o.overrides, std::cerr);
+  const std::optional<PreparedRun> prepared = app::prepare_run(o.scenario, o.overrides, std::cerr);
   if (!prepared) return kFailure;
   if (o.dump_navigator) {
     std::cout << nav::to_json_text(prepared->loaded.navigation->spec);

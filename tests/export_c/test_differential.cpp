@@ -58,14 +58,8 @@ constexpr std::uint64_t kDefaultEngines = 100;
 // The corpus: every file, the random fuzzylite engines, the random MATLAB ones. The C compile
 // is what costs (gcc -O2: ~70 ms per random engine, so the default keeps this test near 10 s);
 // a wider sweep goes through FUZZYNAV_EXPORT_ENGINES.
-// Whether the model uses what export c refuses (Function terms, chained inference).
-bool unsupported(const fz::EngineModel& model) {
-  for (const fz::InputVariable& in : model.inputs)
-    for (const fz::Term& term : in.terms)
-      if (std::holds_alternative<fz::Function>(term.shape)) return true;
-  for (const fz::OutputVariable& out : model.outputs)
-    for (const fz::Term& term : out.terms)
-      if (std::holds_alternative<fz::Function>(term.shape)) return true;
+// Whether the model reads an output in an antecedent (chained inference).
+bool chained(const fz::EngineModel& model) {
   for (const fz::RuleBlock& block : model.rule_blocks)
     for (const fz::Rule& rule : block.rules)
       for (const fz::Proposition& p : rule.propositions)
@@ -73,8 +67,31 @@ bool unsupported(const fz::EngineModel& model) {
   return false;
 }
 
-// The file cases the exporter writes; those it refuses must be exactly the unsupported ones,
-// refused with ExportError (not a crash, not wrong code).
+// Whether some proposition reads an output's activation degree: an enabled output, a term (not
+// `any`, which is a constant, nor a disabled output, which reads 0).
+bool reads_activation(const fz::EngineModel& model) {
+  for (const fz::RuleBlock& block : model.rule_blocks)
+    for (const fz::Rule& rule : block.rules)
+      for (const fz::Proposition& p : rule.propositions) {
+        if (p.kind != fz::VariableKind::Output || p.term == fz::kNoTerm) continue;
+        if (!p.hedges.empty() && p.hedges.back() == fz::Hedge::Any) continue;
+        if (model.outputs[static_cast<std::size_t>(p.variable)].enabled) return true;
+      }
+  return false;
+}
+
+bool has_function(const fz::EngineModel& model) {
+  for (const fz::InputVariable& in : model.inputs)
+    for (const fz::Term& term : in.terms)
+      if (std::holds_alternative<fz::Function>(term.shape)) return true;
+  for (const fz::OutputVariable& out : model.outputs)
+    for (const fz::Term& term : out.terms)
+      if (std::holds_alternative<fz::Function>(term.shape)) return true;
+  return false;
+}
+
+// The file cases, each of which the exporter must write: it supports everything the engine
+// does (Function terms, chained inference included); a refusal (ExportError) fails the test.
 std::vector<Case> exportable(std::vector<Case> cases, std::size_t& refused) {
   std::vector<Case> kept;
   for (Case& c : cases) {
@@ -83,12 +100,10 @@ std::vector<Case> exportable(std::vector<Case> cases, std::size_t& refused) {
     try {
       (void)fuzzynav::export_c::generate(c.model, options);
     } catch (const fuzzynav::export_c::ExportError& e) {
-      INFO(c.label << ": " << e.what());
-      CHECK(unsupported(c.model));
+      FAIL_CHECK(c.label << ": refused: " << e.what());
       ++refused;
       continue;
     }
-    CHECK_FALSE(unsupported(c.model));
     kept.push_back(std::move(c));
   }
   return kept;
@@ -99,11 +114,24 @@ std::vector<Case> corpus(std::uint64_t seed_offset) {
   const std::uint64_t engines = env_or("FUZZYNAV_EXPORT_ENGINES", kDefaultEngines);
   std::size_t refused = 0;
   std::vector<Case> cases = exportable(file_cases(200, seed), refused);
-  WARN("export c: " << cases.size() << " files exported, " << refused
-                    << " refused (Function terms or chained inference)");
+  std::size_t functions = 0, chains = 0;
+  for (const Case& c : cases) {
+    functions += has_function(c.model);
+    chains += chained(c.model);
+  }
+  WARN("export c: " << cases.size() << " files exported (" << functions << " with Function terms, " << chains
+                    << " with chained inference), " << refused << " refused");
+  CHECK(refused == 0);
   CHECK(cases.size() > 100);  // rulebases/, tests/dsl/data, tests/corpus: most files are exported
+  CHECK(functions > 0);       // the corpus's Function-term files are exported, not refused
+  CHECK(chains > 0);          // and its chained ones
   for (Case& c : random_cases(engines, seed, false)) cases.push_back(std::move(c));
   for (Case& c : random_cases(engines / 3, seed + 1, true)) cases.push_back(std::move(c));
+  // Random Function terms over x, the inputs and the outputs (every operator and function), and
+  // random chained inference (30 % of the propositions over outputs), alone and together.
+  for (Case& c : random_cases(engines / 3, seed + 2, false, true)) cases.push_back(std::move(c));
+  for (Case& c : random_cases(engines / 3, seed + 3, false, false, true)) cases.push_back(std::move(c));
+  for (Case& c : random_cases(engines / 5, seed + 4, false, true, true)) cases.push_back(std::move(c));
   return cases;
 }
 
@@ -193,34 +221,26 @@ TEST_CASE("export c: the corpus built with clang agrees with the engine", "[expo
   differential("clang");
 }
 
-TEST_CASE("export c: Function terms and chained inference are refused by name", "[export_c]") {
+TEST_CASE("export c: Function terms and chained inference are exported", "[export_c]") {
   Rng rng(99);
-  int functions = 0, chained = 0;
+  int functions = 0, chains = 0;
   for (int k = 0; k < 60; ++k) {
     RandomEngineOptions random;
-    random.functions = k % 2 == 0;
-    random.chained = k % 2 == 1;
+    random.functions = k % 3 != 1;
+    random.chained = k % 3 != 0;
     const fz::EngineModel model = random_engine(rng, random);
     fuzzynav::export_c::Options options;
-    options.name = "refused";
-    if (!unsupported(model)) {
-      CHECK_NOTHROW(fuzzynav::export_c::generate(model, options));
-      continue;
-    }
-    try {
-      (void)fuzzynav::export_c::generate(model, options);
-      FAIL("exported a model with Function terms or chained inference");
-    } catch (const fuzzynav::export_c::ExportError& e) {
-      const std::string what = e.what();
-      const bool function = what.find("Function term") != std::string::npos;
-      const bool chain = what.find("chained inference") != std::string::npos;
-      CHECK((function || chain));
-      functions += function;
-      chained += chain;
-    }
+    options.name = "chained";
+    fuzzynav::export_c::CFiles files;
+    REQUIRE_NOTHROW(files = fuzzynav::export_c::generate(model, options));
+    // A proposition over an output reads a running activation degree r<o>_<t>, declared with a
+    // "chained: " comment (and only then).
+    CHECK(reads_activation(model) == (files.source.find("chained: ") != std::string::npos));
+    functions += has_function(model);
+    chains += chained(model);
   }
   CHECK(functions > 5);
-  CHECK(chained > 5);
+  CHECK(chains > 5);
 }
 
 // --float: the files of the corpus in single precision against the engine (double). Float
