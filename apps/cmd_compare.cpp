@@ -18,8 +18,10 @@
 #include "apps/cmd_run.hpp"
 #include "apps/cli_options.hpp"
 #include "apps/command.hpp"
+#include "experiment/run_report.hpp"
 #include "report/html_report.hpp"
 #include "report/map.hpp"
+#include "report/navigation_layers.hpp"
 #include "report/plot.hpp"
 #include "sim/output.hpp"
 #include "sim/run_output.hpp"
@@ -40,38 +42,13 @@ struct ControllerRun {
   sim::RunResult result;
 };
 
-// Table cells: numbers with a precision that suits the metric.
-std::string cell(const sim::MetricField& field) {
-  return std::visit(
-      [&](const auto& v) -> std::string {
-        using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, std::nullptr_t>)
-          return "-";
-        else if constexpr (std::is_same_v<T, bool>)
-          return v ? "yes" : "no";
-        else if constexpr (std::is_same_v<T, long>)
-          return std::to_string(v);
-        else if constexpr (std::is_same_v<T, std::string>)
-          return v;
-        else {
-          const std::string& n = field.name;
-          int decimals = 3;
-          if (n == "real_time_factor") decimals = 0;
-          if (n == "wall_time_s" || n == "cpu_time_s") decimals = 4;
-          if (n == "rms_jerk" || n == "energy_j" || n == "rms_yaw_accel") decimals = 2;
-          return report::format_number(v, decimals);
-        }
-      },
-      field.value);
-}
-
 report::Table metrics_table(const std::vector<ControllerRun>& runs) {
   std::vector<report::MetricColumn> columns;
   for (const ControllerRun& run : runs) {
     report::MetricColumn column{run.name, {}};
     for (const sim::MetricField& field : sim::metric_fields(run.result.metrics)) {
       if (field.name == "controller" || field.name == "center_deviation_samples") continue;
-      column.values.push_back({field.name, cell(field)});
+      column.values.push_back({field.name, experiment::metric_text(field)});
     }
     columns.push_back(std::move(column));
   }
@@ -99,6 +76,9 @@ std::string wheel_trace_map(const PreparedRun& prepared, const ControllerRun& ru
   const std::string colour = colour_of(run.name);
   std::vector<report::MapTrace> traces{{"left wheel", colour, wheels.left, 1.3, false},
                                        {"right wheel", colour, wheels.right, 1.3, true}};
+  // A navigator with layers: what its map held and planned at the end (nothing for the paper's).
+  std::vector<report::MapCells> cells;
+  report::add_navigation_layers(run.result, {}, traces, cells);
   std::vector<report::MapMarker> markers;
   for (const sim::CollisionEvent& event : run.result.collision_events)
     markers.push_back({event.point, "", "#000000"});
@@ -108,7 +88,7 @@ std::string wheel_trace_map(const PreparedRun& prepared, const ControllerRun& ru
   options.max_width_px = 620;
   options.max_height_px = 520;
   options.footprint = sim::footprint_of(prepared.vehicle());
-  return report::map_svg(run.scenario, traces, options, markers);
+  return report::map_svg(run.scenario, traces, options, markers, cells);
 }
 
 report::Series series(const std::string& name, const std::string& colour, const sim::RunResult& result,
@@ -175,6 +155,11 @@ std::string slip_chart(const std::vector<ControllerRun>& runs) {
   return report::render_svg(chart, {900, 300});
 }
 
+// What the navigation layers on a map are (docs/navigation.md, "What the reports draw").
+constexpr const char* kLayersCaption =
+    "; purple squares: the cells the navigator's map held occupied at the end, cyan line: its last "
+    "planned path, pink dots: the sub-goals it steered for";
+
 std::string report_html(const CompareOptions& o, const PreparedRun& prepared,
                         const std::vector<ControllerRun>& runs, const report::Table& table) {
   const sim::Scenario& s = prepared.scenario;
@@ -200,7 +185,8 @@ std::string report_html(const CompareOptions& o, const PreparedRun& prepared,
   std::vector<std::pair<std::string, std::string>> maps;
   for (const ControllerRun& run : runs)
     maps.push_back({wheel_trace_map(prepared, run),
-                    run.name + " control: left wheel solid, right wheel dashed; black dots: collisions"});
+                    run.name + " control: left wheel solid, right wheel dashed; black dots: collisions" +
+                        (run.result.map ? std::string(kLayersCaption) : std::string())});
   html.add_figure_row(maps);
   html.add_heading("Speed and yaw rate (paper Fig. 8)");
   html.add_figure(speed_and_yaw_rate_chart(runs), "Measured (solid) and commanded by the navigator (dotted)");

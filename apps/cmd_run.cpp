@@ -16,6 +16,7 @@
 #include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "dsl/diagnostic.hpp"
+#include "experiment/run_report.hpp"
 #include "fuzzy_engine/engine.hpp"
 #include "sim/output.hpp"
 #include "sim/run_output.hpp"
@@ -104,6 +105,7 @@ int run_command(const RunCommandOptions& o) {
   const sim::RunResult result = sim::run(prepared->setup(), options);
   const std::filesystem::path out(o.out);
   sim::write_run_outputs(out, prepared->scenario, result, &prepared->loaded.navigation->spec);
+  sim::write_file_atomic(out / "report.html", experiment::run_report_html(o.scenario, *prepared, result));
 
   const sim::Metrics& m = result.metrics;
   std::printf("run: %s, navigator %s, rulebase %s, controller %s, engine %s\n", o.scenario.c_str(),
@@ -116,9 +118,10 @@ int run_command(const RunCommandOptions& o) {
   std::printf("simulated %.2f s in %.1f ms (real-time factor %.0f; CPU time %.1f ms, %.0f times real time)\n",
               m.sim_time_s, 1e3 * m.wall_time_s, m.real_time_factor, 1e3 * m.cpu_time_s,
               m.cpu_time_s > 0.0 ? m.sim_time_s / m.cpu_time_s : 0.0);
-  std::printf("wrote %s, %s, %s, %s\n", (out / "metrics.json").string().c_str(),
+  std::printf("wrote %s, %s, %s, %s%s, %s\n", (out / "metrics.json").string().c_str(),
               (out / "trace.csv").string().c_str(), (out / "scenario.json").string().c_str(),
-              (out / "navigator.json").string().c_str());
+              (out / "navigator.json").string().c_str(),
+              result.map ? (", " + (out / "map.json").string()).c_str() : "", (out / "report.html").string().c_str());
   if (o.require_goal && !m.reached_goal) {
     keep_outputs_on_failure();  // a complete run that failed the check: its files explain why
     std::fprintf(stderr, "fuzzynav run: error: the robot did not reach the goal (%s)\n",
@@ -150,7 +153,9 @@ const CommandRegistration registration{Command{
           "Fuzzy engine: " + join_names(fuzzy::evaluator_backends()) + " (default: the scenario's)");
       sub.add_option("--integrator", o->overrides.integrator,
                      integrator_help() + " (default: the scenario's)");
-      add_output_option(sub, o->out, "Output directory: metrics.json, trace.csv, scenario.json");
+      add_output_option(sub, o->out,
+                        "Output directory: metrics.json, trace.csv, scenario.json, navigator.json, map.json (a "
+                        "navigator that maps), report.html");
       sub.add_flag("--dump-scenario", o->dump_scenario,
                    "Print the resolved scenario (every default filled in, overrides applied) and exit");
       sub.add_flag("--dump-navigator", o->dump_navigator,

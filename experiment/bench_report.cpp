@@ -8,6 +8,7 @@
 #include "experiment/bench.hpp"
 #include "experiment/summary.hpp"
 #include "report/html_report.hpp"
+#include "report/navigation_layers.hpp"
 #include "report/map.hpp"
 #include "report/plot.hpp"
 #include "sim/output.hpp"
@@ -230,25 +231,45 @@ void write_bench_outputs(const std::filesystem::path& directory, std::vector<Run
     std::vector<report::MapTrace> traces;
     traces.push_back({"optimal", "#7f7f7f", world.optimal_path, 1.2, true});
     std::vector<report::MapMarker> markers;
+    // Navigators with layers: each run's map cells (one colour: where the runs' maps agree the
+    // squares darken), last path (dashed) and sub-goals (dotted) in the run's colour; legend
+    // entries for the first run's only.
+    std::vector<report::MapCells> cells;
+    std::vector<report::MapTrace> layers;
+    bool has_layers = false;
     for (const Drawn& d : drawn) {
       if (d.world != i) continue;
       const sim::RunResult& result = results[d.run];
       report::MapTrace trace{short_name(keys[d.key]), configuration_colours()[d.key % 8], {}, 1.6, false};
       for (const sim::TraceRow& row : result.trace) trace.points.push_back({row.x, row.y});
       traces.push_back(std::move(trace));
+      report::NavigationLayerStyle style;
+      style.cell_colour = "#9467bd";
+      style.path_colour = style.trail_colour = configuration_colours()[d.key % 8];
+      style.dashed_path = true;
+      style.labelled = false;
+      report::add_navigation_layers(result, style, layers, cells);
+      has_layers = has_layers || result.map.has_value();
       for (const sim::CollisionEvent& e : result.collision_events)
         markers.push_back({e.point, "", "#000000"});
       caption += "; " + configuration_name(keys[d.key]) + ": " + outcome_text(result.metrics);
     }
+    // Several runs' maps overlap: each run's cells at a lower opacity.
+    for (report::MapCells& c : cells) c.opacity = std::max(0.2, 0.55 / static_cast<double>(cells.size()));
+    traces.insert(traces.end(), layers.begin(), layers.end());
     report::MapOptions options;
     options.title = w.world + " (" + world.generator + ", " + world.difficulty + ")";
     options.max_width_px = 620;
     options.max_height_px = 760;
     options.footprint = inputs->footprint;
-    html.add_figure(report::map_svg(world.scenario, traces, options, markers),
+    html.add_figure(report::map_svg(world.scenario, traces, options, markers, cells),
                     caption +
                         ". Traces of the reference point (kin. = kinematic, dyn. = dynamic control, then "
-                        "mu); grey dashes: the optimal path; black dots: collisions.");
+                        "mu); grey dashes: the optimal path; black dots: collisions" +
+                        (has_layers ? "; purple squares: the cells each run's map held occupied at its end, "
+                                      "thin dashes: each run's last planned path, dots: its sub-goals, in "
+                                      "the run's colour."
+                                    : "."));
   }
 
   sim::write_file_atomic(directory / "summary.json", summary);

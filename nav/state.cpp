@@ -139,6 +139,23 @@ std::vector<Point> NavigatorState::path() const {
   return points;
 }
 
+std::optional<MapSnapshot> NavigatorState::snapshot() const {
+  if (!map_) return std::nullopt;
+  MapSnapshot snapshot;
+  snapshot.time = time_;
+  snapshot.resolution = map_->resolution();
+  snapshot.origin = map_->origin();
+  snapshot.width = map_->width();
+  snapshot.height = map_->height();
+  snapshot.known_cells = map_->known_cells();
+  snapshot.occupied.reserve(static_cast<std::size_t>(map_->occupied_cells()));
+  const auto cells = static_cast<std::int32_t>(map_->cell_count());
+  for (std::int32_t cell = 0; cell < cells; ++cell)
+    if (map_->occupied(cell)) snapshot.occupied.push_back(cell);
+  snapshot.path = path();
+  return snapshot;
+}
+
 void NavigatorState::update_layers(const Observation& o) {
   if (!o.scan.empty()) {
     const double period = navigator_->spec.scanner.period;

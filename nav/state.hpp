@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -75,6 +76,27 @@ struct NavigatorStats {
   long map_cells_known = 0;     // cells a ray observed at least once
 };
 
+// The navigator's map and plan at one moment (the end of a run), for reports: `fuzzynav run`
+// writes it as DIR/map.json (docs/map.schema.json), bench's report draws it on its worst worlds.
+struct MapSnapshot {
+  double time = 0.0;        // s: the navigation step it was taken after
+  double resolution = 0.0;  // m per cell
+  Point origin;             // the grid's lower-left corner (world frame, m)
+  int width = 0;            // cells along x
+  int height = 0;           // cells along y
+  long known_cells = 0;     // cells a ray observed at least once
+  // The occupied cells (log-odds above the map's `occupied` threshold, before inflation) as
+  // row * width + column, ascending.
+  std::vector<std::int32_t> occupied;
+  std::vector<Point> path;  // the last planned path, robot to goal (empty: none)
+
+  int column(std::int32_t cell) const { return cell % width; }
+  int row(std::int32_t cell) const { return cell / width; }
+  Point centre(std::int32_t cell) const {
+    return {origin.x + (column(cell) + 0.5) * resolution, origin.y + (row(cell) + 0.5) * resolution};
+  }
+};
+
 class OccupancyGrid;
 class Planner;
 
@@ -122,6 +144,9 @@ class NavigatorState {
   const Planner* planner() const { return planner_.get(); }
   // The last planned path, robot to goal (empty without a planner). Allocates: for reports.
   std::vector<Point> path() const;
+  // The map's occupied cells and the last path (std::nullopt without a map). Allocates: for
+  // reports, once at the end of a run.
+  std::optional<MapSnapshot> snapshot() const;
 
  private:
   void update_layers(const Observation& observation);

@@ -53,6 +53,12 @@ std::string zone_label(const sim::Ground& ground) {
   return label;
 }
 
+// A trace's stroke pattern (nothing for a solid line: the maps stay byte-identical).
+std::string dash_attribute(const MapTrace& trace) {
+  if (trace.dotted) return " stroke-dasharray=\"1.5 3\" stroke-linecap=\"round\"";
+  return trace.dashed ? " stroke-dasharray=\"6 3\"" : "";
+}
+
 void include(sim::Bounds& box, sim::Vec2 p, bool& first) {
   if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
   if (first) {
@@ -78,7 +84,8 @@ WheelTraces wheel_traces(std::span<const sim::Pose2> poses, double track, double
 }
 
 std::string map_svg(const sim::Scenario& scenario, std::span<const MapTrace> traces,
-                    const MapOptions& options, std::span<const MapMarker> markers) {
+                    const MapOptions& options, std::span<const MapMarker> markers,
+                    std::span<const MapCells> cells) {
   // The extent: walls, obstacles, zones, start, target (and traces that leave the walls).
   sim::Bounds box{};
   bool first = true;
@@ -110,6 +117,7 @@ std::string map_svg(const sim::Scenario& scenario, std::span<const MapTrace> tra
 
   std::size_t legend_entries = 0;
   for (const MapTrace& trace : traces) legend_entries += trace.label.empty() ? 0 : 1;
+  for (const MapCells& layer : cells) legend_entries += layer.label.empty() ? 0 : 1;
   const double title_px = options.title.empty() ? 0.0 : 26.0;
   const double legend_row_px = 18.0;
   const double legend_px = legend_entries > 0 ? 10.0 + legend_row_px * double((legend_entries + 2) / 3) : 0.0;
@@ -210,12 +218,27 @@ std::string map_svg(const sim::Scenario& scenario, std::span<const MapTrace> tra
   svg.line(frame.x(start.x), frame.y(start.y), frame.x(tip.x), frame.y(tip.y), "#ff7f0e", 2);
   svg.text(frame.x(start.x), frame.y(start.y) + 16, "start", 11, "middle");
 
+  // Cells: one path of squares per layer (a few thousand cells stay a few tens of kB).
+  for (const MapCells& layer : cells) {
+    if (layer.centres.empty()) continue;
+    const double side = std::max(layer.size_m * frame.scale, 0.5);
+    const std::string h = fixed(side), v = fixed(side), back = fixed(-side);
+    std::string d;
+    d.reserve(layer.centres.size() * 32);
+    for (const sim::Vec2& c : layer.centres) {
+      if (!std::isfinite(c.x) || !std::isfinite(c.y)) continue;
+      d += "M" + fixed(frame.x(c.x) - 0.5 * side) + " " + fixed(frame.y(c.y) - 0.5 * side) + "h" + h + "v" + v +
+           "h" + back + "z";
+    }
+    svg.raw("<path class=\"map-cells\" d=\"" + d + "\" fill=\"" + xml_escape(layer.colour) +
+            "\" fill-opacity=\"" + fixed(layer.opacity) + "\" stroke=\"none\"/>");
+  }
+
   for (const MapTrace& trace : traces) {
     if (trace.points.size() < 2) continue;
     svg.raw("<polyline class=\"trace\" fill=\"none\" stroke=\"" + xml_escape(trace.colour) +
-            "\" stroke-width=\"" + fixed(trace.width_px) + "\"" +
-            (trace.dashed ? " stroke-dasharray=\"6 3\"" : "") + " stroke-linejoin=\"round\" points=\"" +
-            points_list(frame, trace.points) + "\"/>");
+            "\" stroke-width=\"" + fixed(trace.width_px) + "\"" + dash_attribute(trace) +
+            " stroke-linejoin=\"round\" points=\"" + points_list(frame, trace.points) + "\"/>");
   }
 
   for (const MapMarker& marker : markers) {
@@ -244,9 +267,17 @@ std::string map_svg(const sim::Scenario& scenario, std::span<const MapTrace> tra
     const double ly = map_bottom + scale_bar_px + 10 + legend_row_px * double(entry / 3);
     svg.raw("<line x1=\"" + fixed(lx) + "\" y1=\"" + fixed(ly) + "\" x2=\"" + fixed(lx + 24) + "\" y2=\"" +
             fixed(ly) + "\" stroke=\"" + xml_escape(trace.colour) + "\" stroke-width=\"" +
-            fixed(std::max(trace.width_px, 2.0)) + "\"" + (trace.dashed ? " stroke-dasharray=\"6 3\"" : "") +
-            "/>");
+            fixed(std::max(trace.width_px, 2.0)) + "\"" + dash_attribute(trace) + "/>");
     svg.text(lx + 30, ly + 4, trace.label, 11);
+    ++entry;
+  }
+  for (const MapCells& layer : cells) {
+    if (layer.label.empty()) continue;
+    const double column_width = width / 3.0;
+    const double lx = 10 + column_width * double(entry % 3);
+    const double ly = map_bottom + scale_bar_px + 10 + legend_row_px * double(entry / 3);
+    svg.rect(lx + 7, ly - 5, 10, 10, layer.colour);
+    svg.text(lx + 30, ly + 4, layer.label, 11);
     ++entry;
   }
   return svg.str();

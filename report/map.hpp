@@ -20,6 +20,17 @@ struct MapTrace {
   std::vector<sim::Vec2> points;   // world coordinates, m
   double width_px = 1.5;
   bool dashed = false;
+  bool dotted = false;  // dots (e.g. a trail of sub-goals); overrides `dashed`
+};
+
+// Square cells of a grid drawn filled (e.g. the occupied cells of a navigator's online map,
+// nav::MapSnapshot), under the traces; one legend entry (a square) when labelled.
+struct MapCells {
+  std::string label;
+  std::string colour = "#9467bd";
+  double opacity = 0.55;
+  double size_m = 0.1;              // the cells' side
+  std::vector<sim::Vec2> centres;   // world coordinates, m
 };
 
 // A labelled point, e.g. where a collision happened.
@@ -41,8 +52,11 @@ struct MapOptions {
 };
 
 // The SVG document (a complete <svg> element, no external references).
+// `cells` are drawn over the walls and obstacles (semi-transparent, so that a map's cells and the
+// true walls both show) and under the traces; without cells the document is what it always was.
 std::string map_svg(const sim::Scenario& scenario, std::span<const MapTrace> traces = {},
-                    const MapOptions& options = {}, std::span<const MapMarker> markers = {});
+                    const MapOptions& options = {}, std::span<const MapMarker> markers = {},
+                    std::span<const MapCells> cells = {});
 
 // The wheel-ground contact points along a run: the powered wheels sit at +-track/2 on the body
 // y-axis, `axle_offset` ahead of the reference point (l_x of Table A1).

@@ -655,6 +655,8 @@ Simulation::~Simulation() = default;
 const RunResult& Simulation::run() {
   if (!impl_->done) {
     impl_->run();
+    // After the run's clocks stopped: the snapshot allocates, and only traced runs want it.
+    if (impl_->options.record_trace) impl_->result.map = impl_->navigator->snapshot();
     impl_->done = true;
   }
   return impl_->result;

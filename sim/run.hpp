@@ -171,6 +171,9 @@ struct RunResult {
   std::vector<double> trace_inputs;              // per trace row, the rulebase's inputs (row-major)
   std::vector<CollisionEvent> collision_events;  // the first kMaxCollisionEvents collisions
   double trace_period_s = 0.0;
+  // The navigator's map and last path at the end (runs with a trace and a navigator that maps:
+  // DIR/map.json, the reports' layers).
+  std::optional<nav::MapSnapshot> map;
 };
 
 inline constexpr std::size_t kMaxCollisionEvents = 1000;

@@ -113,6 +113,34 @@ void append_number(std::string& out, double value) {
 
 std::string metrics_json(const Metrics& metrics) { return metrics_object(metrics).dump(2) + "\n"; }
 
+std::string map_json(const nav::MapSnapshot& map) {
+  std::string out = "{\n  \"time_s\": ";
+  append_number(out, map.time);
+  out += ",\n  \"resolution_m\": ";
+  append_number(out, map.resolution);
+  out += ",\n  \"origin\": {\"x\": ";
+  append_number(out, map.origin.x);
+  out += ", \"y\": ";
+  append_number(out, map.origin.y);
+  out += "},\n  \"width\": " + std::to_string(map.width) + ",\n  \"height\": " + std::to_string(map.height) +
+         ",\n  \"known_cells\": " + std::to_string(map.known_cells) + ",\n  \"occupied\": [";
+  // [column, row] pairs, twelve to a line.
+  for (std::size_t i = 0; i < map.occupied.size(); ++i) {
+    out += i == 0 ? "\n    " : (i % 12 == 0 ? ",\n    " : ", ");
+    out += "[" + std::to_string(map.column(map.occupied[i])) + ", " + std::to_string(map.row(map.occupied[i])) + "]";
+  }
+  out += map.occupied.empty() ? "],\n  \"path\": [" : "\n  ],\n  \"path\": [";
+  for (std::size_t i = 0; i < map.path.size(); ++i) {
+    out += i == 0 ? "\n    [" : (i % 6 == 0 ? ",\n    [" : ", [");
+    append_number(out, map.path[i].x);
+    out += ", ";
+    append_number(out, map.path[i].y);
+    out += "]";
+  }
+  out += map.path.empty() ? "]\n}\n" : "\n  ]\n}\n";
+  return out;
+}
+
 std::string comparison_json(std::span<const std::pair<std::string, const Metrics*>> runs) {
   nlohmann::ordered_json object = nlohmann::ordered_json::object();
   for (const auto& [name, metrics] : runs) object[name] = metrics_object(*metrics);
@@ -220,7 +248,9 @@ void write_run_outputs(const std::filesystem::path& directory, const Scenario& r
   }
   const std::string scenario = to_json_text(as_run, directory);
   const std::string trace = result.trace.empty() ? std::string() : trace_csv(result);
+  const std::string map = result.map ? map_json(*result.map) : std::string();
   if (!trace.empty()) write_file_atomic(directory / "trace.csv", trace);
+  if (result.map) write_file_atomic(directory / "map.json", map);
   if (navigator) write_file_atomic(directory / "navigator.json", navigator_text);
   write_file_atomic(directory / "scenario.json", scenario);
   write_file_atomic(directory / "metrics.json", metrics);

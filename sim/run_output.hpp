@@ -50,6 +50,11 @@ std::string metrics_json(const Metrics& metrics);
 // {"<name>": metrics, ...} in the given order (comparison.json of `fuzzynav compare`).
 std::string comparison_json(std::span<const std::pair<std::string, const Metrics*>> runs);
 
+// map.json: the navigator's map at the end of the run (docs/map.schema.json): the occupied
+// cells as [column, row] of the grid (origin, resolution_m, width, height), the last planned path
+// as [x, y] points. Numbers as trace.csv writes them (the same run gives the same bytes).
+std::string map_json(const nav::MapSnapshot& map);
+
 // trace.csv: a header line, then one line per TraceRow. Numbers are written with std::to_chars
 // (locale-free, 10 significant digits), so the same run gives the same bytes.
 std::string trace_csv(const RunResult& result);
@@ -57,7 +62,8 @@ std::string trace_csv(const RunResult& result);
 // The trace.csv column names, in order, for a rulebase with these inputs (RunResult::input_names).
 std::vector<std::string> trace_columns(std::span<const std::string> input_names);
 
-// Writes DIR/metrics.json, DIR/trace.csv (if the run has a trace), DIR/navigator.json (the
+// Writes DIR/metrics.json, DIR/trace.csv (if the run has a trace), DIR/map.json (if the run
+// has a map snapshot: a traced run of a navigator that maps), DIR/navigator.json (the
 // navigator, every default filled in, when given) and DIR/scenario.json (the resolved scenario,
 // paths relative to DIR; its navigator is DIR/navigator.json), so that `fuzzynav run
 // DIR/scenario.json` repeats the run. Throws OutputError naming a file that cannot be written;

@@ -4,6 +4,7 @@
 // target that cannot be reached. Real runs of the simulation; each a few seconds of CPU or less.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -46,6 +47,17 @@ Navigator navigator(const std::string& name, void (*edit)(nav::NavigatorSpec&) =
   REQUIRE(bound.navigator);
   n.navigation = std::move(*bound.navigator);
   return n;
+}
+
+vehicle::Params vehicle_of(const sim::Scenario& scenario) {
+  vehicle::Params params = vehicle::table_a1();
+  if (!scenario.vehicle.empty()) {
+    const vehicle::ParamsLoad load = vehicle::load_params_file(scenario.vehicle);
+    REQUIRE(load.ok());
+    params = *load.params;
+  }
+  params.time_step = scenario.timing.physics_step;
+  return params;
 }
 
 sim::Metrics run(const sim::Scenario& scenario, const Navigator& n) {
@@ -133,4 +145,42 @@ TEST_CASE("a perfect maze (dead ends everywhere) is finished", "[behaviour][maze
   CHECK(m.reached_goal);
   CHECK(m.collisions == 0);
   CHECK(m.replans >= 2);
+}
+
+TEST_CASE("the map a traced run hands back holds the walls it saw", "[behaviour][snapshot]") {
+  const sim::Scenario s = scenario("u_trap.json");
+  const Navigator planned = navigator("planned.json");
+  const vehicle::Params params = vehicle_of(s);
+  const sim::World world(s);
+  const sim::RunSetup setup{&s, &world, &params, planned.evaluator.get(), &planned.navigation};
+  const sim::RunResult result = sim::run(setup);
+  INFO(outcome(result.metrics));
+  REQUIRE(result.map);
+  const nav::MapSnapshot& map = *result.map;
+  CHECK(map.known_cells == result.metrics.map_cells_known);
+  REQUIRE(map.occupied.size() > 100);
+  // An occupied cell holds a hit: the surface plus half a cell (nav/occupancy_grid.hpp), so its
+  // centre lies within half a cell plus half a diagonal (1.21 cells) of a wall, plus the
+  // scanner's range noise (sigma 0.02 m, 3 sigma 0.06 m): 0.19 m; 0.25 m allows a ray grazing a
+  // corner. Tails of the noise may put a few cells farther: at least 95 % must be on a wall.
+  const sim::Footprint point{1e-3, 1e-3, 1e-3};
+  std::size_t on_walls = 0;
+  for (const std::int32_t cell : map.occupied) {
+    const nav::Point c = map.centre(cell);
+    if (world.clearance({c.x, c.y, 0.0}, point, 1.0) <= 0.25) ++on_walls;
+  }
+  CHECK(static_cast<double>(on_walls) >= 0.95 * static_cast<double>(map.occupied.size()));
+  // The last path, when there is one, runs from near the robot's end to the goal.
+  if (map.path.size() >= 2) {
+    const nav::Point end = map.path.back();
+    CHECK(std::hypot(end.x - s.target.x, end.y - s.target.y) <= s.goal_radius + map.resolution);
+  }
+
+  // Without a map there is nothing to hand back; without a trace neither (bench's runs).
+  const Navigator paper = navigator("paper.json");
+  const sim::RunSetup plain{&s, &world, &params, paper.evaluator.get(), &paper.navigation};
+  CHECK_FALSE(sim::run(plain).map);
+  sim::RunOptions untraced;
+  untraced.record_trace = false;
+  CHECK_FALSE(sim::run(setup, untraced).map);
 }
