@@ -155,7 +155,7 @@ TEST_CASE("the map a traced run hands back holds the walls it saw", "[behaviour]
   const sim::RunSetup setup{&s, &world, &params, planned.evaluator.get(), &planned.navigation};
   const sim::RunResult result = sim::run(setup);
   INFO(outcome(result.metrics));
-  REQUIRE(result.map);
+  REQUIRE(result.map.has_value());
   const nav::MapSnapshot& map = *result.map;
   CHECK(map.known_cells == result.metrics.map_cells_known);
   REQUIRE(map.occupied.size() > 100);
@@ -179,8 +179,8 @@ TEST_CASE("the map a traced run hands back holds the walls it saw", "[behaviour]
   // Without a map there is nothing to hand back; without a trace neither (bench's runs).
   const Navigator paper = navigator("paper.json");
   const sim::RunSetup plain{&s, &world, &params, paper.evaluator.get(), &paper.navigation};
-  CHECK_FALSE(sim::run(plain).map);
+  CHECK_FALSE(sim::run(plain).map.has_value());
   sim::RunOptions untraced;
   untraced.record_trace = false;
-  CHECK_FALSE(sim::run(setup, untraced).map);
+  CHECK_FALSE(sim::run(setup, untraced).map.has_value());
 }
