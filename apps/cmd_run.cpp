@@ -121,7 +121,8 @@ int run_command(const RunCommandOptions& o) {
   std::printf("wrote %s, %s, %s, %s%s, %s\n", (out / "metrics.json").string().c_str(),
               (out / "trace.csv").string().c_str(), (out / "scenario.json").string().c_str(),
               (out / "navigator.json").string().c_str(),
-              result.map ? (", " + (out / "map.json").string()).c_str() : "", (out / "report.html").string().c_str());
+              result.map ? (", " + (out / "map.json").string()).c_str() : "",
+              (out / "report.html").string().c_str());
   if (o.require_goal && !m.reached_goal) {
     keep_outputs_on_failure();  // a complete run that failed the check: its files explain why
     std::fprintf(stderr, "fuzzynav run: error: the robot did not reach the goal (%s)\n",
@@ -153,9 +154,10 @@ const CommandRegistration registration{Command{
           "Fuzzy engine: " + join_names(fuzzy::evaluator_backends()) + " (default: the scenario's)");
       sub.add_option("--integrator", o->overrides.integrator,
                      integrator_help() + " (default: the scenario's)");
-      add_output_option(sub, o->out,
-                        "Output directory: metrics.json, trace.csv, scenario.json, navigator.json, map.json (a "
-                        "navigator that maps), report.html");
+      add_output_option(
+          sub, o->out,
+          "Output directory: metrics.json, trace.csv, scenario.json, navigator.json, map.json (a "
+          "navigator that maps), report.html");
       sub.add_flag("--dump-scenario", o->dump_scenario,
                    "Print the resolved scenario (every default filled in, overrides applied) and exit");
       sub.add_flag("--dump-navigator", o->dump_navigator,

@@ -63,8 +63,8 @@ std::string run_report_html(const std::string& scenario_path, const PreparedRun&
       {"description", s.description},
       {"outcome", std::string(sim::name_of(m.end_reason)) + " at " + report::format_number(m.sim_time_s, 2) +
                       " s, " + std::to_string(m.collisions) + " collisions"},
-      {"navigator", prepared.loaded.navigator_path.empty() ? "the paper's (built in)"
-                                                           : prepared.loaded.navigator_path},
+      {"navigator",
+       prepared.loaded.navigator_path.empty() ? "the paper's (built in)" : prepared.loaded.navigator_path},
       {"rulebase", prepared.rulebase().path},
       {"controller", m.controller},
       {"engine", m.engine},
@@ -82,15 +82,18 @@ std::string run_report_html(const std::string& scenario_path, const PreparedRun&
   std::vector<report::MapCells> cells;
   report::add_navigation_layers(result, {}, traces, cells);
   std::vector<report::MapMarker> markers;
-  for (const sim::CollisionEvent& event : result.collision_events) markers.push_back({event.point, "", "#000000"});
+  for (const sim::CollisionEvent& event : result.collision_events)
+    markers.push_back({event.point, "", "#000000"});
   report::MapOptions options;
-  options.title = std::string(sim::name_of(m.end_reason)) + " at " + report::format_number(m.sim_time_s, 1) + " s";
+  options.title =
+      std::string(sim::name_of(m.end_reason)) + " at " + report::format_number(m.sim_time_s, 1) + " s";
   options.footprint = sim::footprint_of(prepared.vehicle());
   html.add_heading("Path");
   std::string caption = "The reference point's path; black dots: collisions";
   if (result.map)
     caption += "; purple squares: the cells the navigator's map held occupied at the end (" +
-               std::to_string(result.map->occupied.size()) + " of " + std::to_string(result.map->known_cells) +
+               std::to_string(result.map->occupied.size()) + " of " +
+               std::to_string(result.map->known_cells) +
                " known cells), cyan line: its last planned path, pink dots: the sub-goals it steered for";
   html.add_figure(report::map_svg(s, traces, options, markers, cells), caption);
 
@@ -98,14 +101,16 @@ std::string run_report_html(const std::string& scenario_path, const PreparedRun&
   speed.title = "Forward speed";
   speed.x = {"time", "s", std::nullopt};
   speed.y = {"speed", "m/s", std::nullopt};
-  speed.series.push_back(series("measured", "#1f77b4", result, &sim::TraceRow::speed, report::LineStyle::Solid));
+  speed.series.push_back(
+      series("measured", "#1f77b4", result, &sim::TraceRow::speed, report::LineStyle::Solid));
   speed.series.push_back(
       series("command", "#1f77b4", result, &sim::TraceRow::speed_ref, report::LineStyle::Dotted));
   report::LineChart yaw;
   yaw.title = "Yaw rate";
   yaw.x = {"time", "s", std::nullopt};
   yaw.y = {"yaw rate", "rad/s", std::nullopt};
-  yaw.series.push_back(series("measured", "#d62728", result, &sim::TraceRow::yaw_rate, report::LineStyle::Solid));
+  yaw.series.push_back(
+      series("measured", "#d62728", result, &sim::TraceRow::yaw_rate, report::LineStyle::Solid));
   yaw.series.push_back(
       series("command", "#d62728", result, &sim::TraceRow::yaw_rate_ref, report::LineStyle::Dotted));
   html.add_heading("Speed and yaw rate");
@@ -113,7 +118,8 @@ std::string run_report_html(const std::string& scenario_path, const PreparedRun&
                   "Measured (solid) and commanded by the navigator (dotted)");
 
   report::MetricColumn column{m.controller, {}};
-  for (const sim::MetricField& field : sim::metric_fields(m)) column.values.push_back({field.name, metric_text(field)});
+  for (const sim::MetricField& field : sim::metric_fields(m))
+    column.values.push_back({field.name, metric_text(field)});
   html.add_heading("Metrics");
   html.add_table(report::side_by_side(std::vector<report::MetricColumn>{column}),
                  "Definitions: docs/scenario-format.md");

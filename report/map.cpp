@@ -227,8 +227,8 @@ std::string map_svg(const sim::Scenario& scenario, std::span<const MapTrace> tra
     d.reserve(layer.centres.size() * 32);
     for (const sim::Vec2& c : layer.centres) {
       if (!std::isfinite(c.x) || !std::isfinite(c.y)) continue;
-      d += "M" + fixed(frame.x(c.x) - 0.5 * side) + " " + fixed(frame.y(c.y) - 0.5 * side) + "h" + h + "v" + v +
-           "h" + back + "z";
+      d += "M" + fixed(frame.x(c.x) - 0.5 * side) + " " + fixed(frame.y(c.y) - 0.5 * side) + "h" + h + "v" +
+           v + "h" + back + "z";
     }
     svg.raw("<path class=\"map-cells\" d=\"" + d + "\" fill=\"" + xml_escape(layer.colour) +
             "\" fill-opacity=\"" + fixed(layer.opacity) + "\" stroke=\"none\"/>");

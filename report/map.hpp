@@ -29,8 +29,8 @@ struct MapCells {
   std::string label;
   std::string colour = "#9467bd";
   double opacity = 0.55;
-  double size_m = 0.1;              // the cells' side
-  std::vector<sim::Vec2> centres;   // world coordinates, m
+  double size_m = 0.1;             // the cells' side
+  std::vector<sim::Vec2> centres;  // world coordinates, m
 };
 
 // A labelled point, e.g. where a collision happened.

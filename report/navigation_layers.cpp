@@ -28,7 +28,10 @@ void add_navigation_layers(const sim::RunResult& result, const NavigationLayerSt
                            std::vector<MapTrace>& traces, std::vector<MapCells>& cells) {
   if (!result.map) return;
   cells.push_back(occupied_cells(*result.map, style));
-  MapTrace path{style.labelled ? "last planned path" : "", style.path_colour, {}, style.dashed_path ? 1.1 : 1.8,
+  MapTrace path{style.labelled ? "last planned path" : "",
+                style.path_colour,
+                {},
+                style.dashed_path ? 1.1 : 1.8,
                 style.dashed_path};
   for (const nav::Point& p : result.map->path) path.points.push_back({p.x, p.y});
   if (path.points.size() >= 2) traces.push_back(std::move(path));  // none: no path at the end

@@ -127,7 +127,8 @@ std::string map_json(const nav::MapSnapshot& map) {
   // [column, row] pairs, twelve to a line.
   for (std::size_t i = 0; i < map.occupied.size(); ++i) {
     out += i == 0 ? "\n    " : (i % 12 == 0 ? ",\n    " : ", ");
-    out += "[" + std::to_string(map.column(map.occupied[i])) + ", " + std::to_string(map.row(map.occupied[i])) + "]";
+    out += "[" + std::to_string(map.column(map.occupied[i])) + ", " +
+           std::to_string(map.row(map.occupied[i])) + "]";
   }
   out += map.occupied.empty() ? "],\n  \"path\": [" : "\n  ],\n  \"path\": [";
   for (std::size_t i = 0; i < map.path.size(); ++i) {

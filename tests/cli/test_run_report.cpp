@@ -49,7 +49,8 @@ std::size_t drawn_cells(const std::string& html) {
 
 }  // namespace
 
-TEST_CASE("run: a planned run writes map.json and draws its cells, path and sub-goals", "[cli][run][report]") {
+TEST_CASE("run: a planned run writes map.json and draws its cells, path and sub-goals",
+          "[cli][run][report]") {
   const fs::path dir = fresh_directory("run_report", "planned");
   const auto r = run_fuzzynav({"run", kUTrap, "--navigator", kPlanned, "--out", dir.string()});
   INFO(r.err);
@@ -130,9 +131,9 @@ TEST_CASE("compare: each controller's map draws its own navigator layers", "[cli
 
 TEST_CASE("bench: the worst worlds' maps draw every run's layers", "[cli][bench][report]") {
   const fs::path dir = fresh_directory("run_report", "bench");
-  const auto r = run_fuzzynav({"bench", "tests/cli/data/bench_tiny.json", "--navigator", kPlanned,
-                               "--controllers", "dynamic", "--mu", "0.75", "--worst", "2", "--quiet", "--out",
-                               dir.string()});
+  const auto r =
+      run_fuzzynav({"bench", "tests/cli/data/bench_tiny.json", "--navigator", kPlanned, "--controllers",
+                    "dynamic", "--mu", "0.75", "--worst", "2", "--quiet", "--out", dir.string()});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const std::string html = read(dir / "report.html");
