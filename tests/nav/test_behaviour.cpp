@@ -61,13 +61,7 @@ vehicle::Params vehicle_of(const sim::Scenario& scenario) {
 }
 
 sim::Metrics run(const sim::Scenario& scenario, const Navigator& n) {
-  vehicle::Params params = vehicle::table_a1();
-  if (!scenario.vehicle.empty()) {
-    const vehicle::ParamsLoad load = vehicle::load_params_file(scenario.vehicle);
-    REQUIRE(load.ok());
-    params = *load.params;
-  }
-  params.time_step = scenario.timing.physics_step;
+  const vehicle::Params params = vehicle_of(scenario);
   const sim::World world(scenario);
   const sim::RunSetup setup{&scenario, &world, &params, n.evaluator.get(), &n.navigation};
   sim::RunOptions options;
