@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fuzzynav bench-engine: the native engine against fuzzylite 6 on the same random inputs.
 //
-//   fuzzynav bench-engine FILE|DIR... [--json] [--n N] [--seed S]
+//   fuzzynav bench-engine FILE|DIR... [--json] [--n N] [--seed S] [--c]
 //
 // For each rulebase (a directory stands for every .fll, .fcl and .fis file under it, searched
 // recursively), N random input vectors (uniform over each input's range) are evaluated by both
@@ -16,6 +16,13 @@
 // One file: --json prints one object (rulebase, evaluations, native_ns_per_eval,
 // fuzzylite_ns_per_eval, speedup, max_abs_diff, ...). Several: {"records": [one such object
 // per file], "median_speedup", "min_speedup", "min_speedup_by_kind", "max_abs_diff", ...}.
+//
+// --c adds the C that `fuzzynav export c` writes, built by the system's C compiler ($CC, cc,
+// gcc, clang; -std=c99 -O2) and timed against the native engine on the same inputs, in a second
+// interleaved run (export_c/benchmark.hpp): c_ns_per_eval, c_speedup_vs_native (that run's
+// native time over it), c_speedup_vs_fuzzylite (speedup x c_speedup_vs_native: each ratio is
+// measured within one run, so a change of load between the two runs cancels),
+// c_max_abs_diff (against the engine), c_nan_mismatches, c_compiler.
 #include <CLI/App.hpp>
 #include <nlohmann/json.hpp>
 
@@ -26,12 +33,15 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "apps/cli_options.hpp"
 #include "apps/command.hpp"
 #include "apps/rulebase_loader.hpp"
+#include "export_c/benchmark.hpp"
+#include "export_c/export_c.hpp"
 #include "fuzzy_engine/benchmark.hpp"
 #include "fuzzy_engine/engine.hpp"
 #include "fuzzy_engine/fuzzylite_bridge.hpp"
@@ -44,6 +54,7 @@ struct BenchOptions {
   bool json = false;
   long n = 20000;
   std::uint64_t seed = 1;
+  bool c = false;
 };
 
 // --n: the input vectors are held in memory (8 bytes per input each) and both engines evaluate
@@ -53,6 +64,10 @@ constexpr long kMaxN = 1'000'000;
 struct FileRecord {
   std::string path;
   fuzzy::BenchmarkRecord record;
+  std::optional<export_c::CBenchmarkRecord> c;  // --c
+  // fuzzylite / native from the first run times native / C from the second: each ratio measured
+  // within one interleaved run, so that a change of machine load between the runs cancels.
+  double c_speedup_vs_fuzzylite() const { return c ? record.speedup * c->speedup_vs_native : 0.0; }
 };
 
 // Files first as given; a directory's rulebases sorted by path.
@@ -105,6 +120,17 @@ nlohmann::ordered_json to_json(const FileRecord& f, std::uint64_t seed) {
   doc["clock"] = "thread CPU time";
   doc["native_wall_ns_per_eval"] = r.native_wall_ns;
   doc["fuzzylite_wall_ns_per_eval"] = r.fuzzylite_wall_ns;
+  if (f.c) {
+    doc["c_ns_per_eval"] = f.c->c_ns;
+    doc["c_native_ns_per_eval"] = f.c->native_ns;
+    doc["c_speedup_vs_fuzzylite"] = f.c_speedup_vs_fuzzylite();
+    doc["c_speedup_vs_native"] = f.c->speedup_vs_native;
+    doc["c_max_abs_diff"] = f.c->max_abs_diff;
+    doc["c_nan_mismatches"] = f.c->nan_mismatches;
+    doc["c_batch"] = f.c->batch;
+    doc["c_wall_ns_per_eval"] = f.c->c_wall_ns;
+    doc["c_compiler"] = f.c->compiler;
+  }
   return doc;
 }
 
@@ -123,16 +149,19 @@ int run_bench(const BenchOptions& options) {
   std::vector<FileRecord> records;
   bool failed = false;
   const bool several = files.size() > 1;
-  if (several && !options.json)
-    std::printf("%-60s %-12s %5s %5s %10s %12s %8s %10s\n", "rulebase", "kind", "terms", "rules", "native ns",
+  if (several && !options.json) {
+    std::printf("%-60s %-12s %5s %5s %10s %12s %8s %10s", "rulebase", "kind", "terms", "rules", "native ns",
                 "fuzzylite ns", "speedup", "max diff");
+    if (options.c) std::printf(" %8s %8s %8s %10s", "C ns", "C vs fl", "C vs nat", "C diff");
+    std::printf("\n");
+  }
   for (const std::string& file : files) {
     const auto rulebase = load_rulebase_or_report(file, std::cerr);
     if (!rulebase) {
       failed = true;
       continue;
     }
-    FileRecord f{file, {}};
+    FileRecord f{file, {}, std::nullopt};
     try {
       f.record = fuzzy::benchmark_against_fuzzylite(*rulebase->model,
                                                     rulebase->format == "fll" ? rulebase->text : "", bench);
@@ -146,15 +175,31 @@ int run_bench(const BenchOptions& options) {
       failed = true;
       continue;
     }
+    if (options.c) {
+      export_c::CBenchmarkOptions c_options;
+      c_options.evaluations = options.n;
+      c_options.seed = options.seed;
+      try {
+        f.c = export_c::benchmark_exported_c(*rulebase->model, c_options);
+      } catch (const std::exception& e) {
+        std::cerr << "fuzzynav bench-engine: error: " << file << ": --c: " << e.what() << "\n";
+        failed = true;
+        continue;
+      }
+    }
     if (several && !options.json) {
       char diff[32];
       if (f.record.max_abs_diff)
         std::snprintf(diff, sizeof diff, "%.3g", *f.record.max_abs_diff);
       else
         std::snprintf(diff, sizeof diff, "-");
-      std::printf("%-60s %-12s %5zu %5zu %10.1f %12.1f %8.1f %10s\n", file.c_str(), f.record.kind.c_str(),
+      std::printf("%-60s %-12s %5zu %5zu %10.1f %12.1f %8.1f %10s", file.c_str(), f.record.kind.c_str(),
                   f.record.terms, f.record.rules, f.record.native_ns, f.record.fuzzylite_ns, f.record.speedup,
                   diff);
+      if (f.c)
+        std::printf(" %8.1f %8.1f %8.2f %10.3g", f.c->c_ns, f.c_speedup_vs_fuzzylite(),
+                    f.c->speedup_vs_native, f.c->max_abs_diff);
+      std::printf("\n");
       std::fflush(stdout);
     }
     records.push_back(std::move(f));
@@ -179,15 +224,31 @@ int run_bench(const BenchOptions& options) {
         std::printf("max_abs_diff:          - (MATLAB/Octave semantics: fuzzylite evaluates its own)\n");
       std::printf("wall clock:   %10.1f / %.1f ns/eval (native / fuzzylite)\n", r.native_wall_ns,
                   r.fuzzylite_wall_ns);
+      if (f.c) {
+        std::printf(
+            "exported C:   %10.1f ns/eval (%s): %.1fx fuzzylite, %.2fx native (native %.1f ns in "
+            "the same run)\n",
+            f.c->c_ns, f.c->compiler.c_str(), f.c_speedup_vs_fuzzylite(), f.c->speedup_vs_native,
+            f.c->native_ns);
+        std::printf("C vs native:  %10.3g max abs diff (NaN mismatches: %ld)\n", f.c->max_abs_diff,
+                    f.c->nan_mismatches);
+      }
     }
     return failed ? kFailure : kSuccess;
   }
 
   std::vector<double> speedups;
   std::map<std::string, double> min_by_kind;
-  double max_abs_diff = 0.0;
-  long nan_mismatches = 0;
+  double max_abs_diff = 0.0, c_max_abs_diff = 0.0;
+  long nan_mismatches = 0, c_nan_mismatches = 0;
+  std::vector<double> c_vs_fuzzylite, c_vs_native;  // --c: every record has its C timing
   for (const FileRecord& f : records) {
+    if (f.c) {
+      c_vs_fuzzylite.push_back(f.c_speedup_vs_fuzzylite());
+      c_vs_native.push_back(f.c->speedup_vs_native);
+      c_max_abs_diff = std::max(c_max_abs_diff, f.c->max_abs_diff);
+      c_nan_mismatches += f.c->nan_mismatches;
+    }
     speedups.push_back(f.record.speedup);
     auto [it, fresh] = min_by_kind.emplace(f.record.kind, f.record.speedup);
     if (!fresh) it->second = std::min(it->second, f.record.speedup);
@@ -206,6 +267,14 @@ int run_bench(const BenchOptions& options) {
     doc["min_speedup_by_kind"] = min_by_kind;
     doc["max_abs_diff"] = max_abs_diff;
     doc["nan_mismatches"] = nan_mismatches;
+    if (options.c) {
+      doc["c_median_speedup_vs_fuzzylite"] = median(c_vs_fuzzylite);
+      doc["c_min_speedup_vs_fuzzylite"] = *std::min_element(c_vs_fuzzylite.begin(), c_vs_fuzzylite.end());
+      doc["c_median_speedup_vs_native"] = median(c_vs_native);
+      doc["c_min_speedup_vs_native"] = *std::min_element(c_vs_native.begin(), c_vs_native.end());
+      doc["c_max_abs_diff"] = c_max_abs_diff;
+      doc["c_nan_mismatches"] = c_nan_mismatches;
+    }
     std::cout << doc.dump(2) << "\n";
   } else {
     std::printf("%zu rulebases: median speedup %.1f, minimum %.1f", records.size(), median_speedup,
@@ -213,6 +282,13 @@ int run_bench(const BenchOptions& options) {
     for (const auto& [kind, value] : min_by_kind) std::printf("; %s minimum %.1f", kind.c_str(), value);
     std::printf("\nmax_abs_diff over the compared files: %.3g (NaN mismatches: %ld)\n", max_abs_diff,
                 nan_mismatches);
+    if (options.c)
+      std::printf(
+          "exported C: median %.1fx fuzzylite (minimum %.1fx), median %.2fx native (minimum %.2fx); "
+          "max abs diff vs native %.3g (NaN mismatches: %ld)\n",
+          median(c_vs_fuzzylite), *std::min_element(c_vs_fuzzylite.begin(), c_vs_fuzzylite.end()),
+          median(c_vs_native), *std::min_element(c_vs_native.begin(), c_vs_native.end()), c_max_abs_diff,
+          c_nan_mismatches);
   }
   return failed ? kFailure : kSuccess;
 }
@@ -234,6 +310,10 @@ const CommandRegistration registration{Command{
           ->check(whole_number(1, kMaxN));
       sub.add_option("--seed", options->seed, "Seed of the random inputs, a whole number >= 0 (default 1)")
           ->check(whole_number());
+      sub.add_flag(
+          "--c", options->c,
+          "Also time the C that `fuzzynav export c` writes (built by $CC, cc, gcc or clang, -std=c99 "
+          "-O2) against the engine: c_ns_per_eval, c_speedup_vs_fuzzylite, c_speedup_vs_native");
       return [options] { return run_bench(*options); };
     }}};
 

@@ -3,6 +3,7 @@
 // the strictest C99 flags and run, agreeing with `fuzzynav eval`; what is refused and the
 // usage errors, with nothing left behind.
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdlib>
@@ -151,4 +152,48 @@ TEST_CASE("export c: refusals and usage errors leave no file", "[export]") {
   for (const auto& entry : std::filesystem::directory_iterator(dir))
     files += entry.path().extension() != ".fll";
   CHECK(files == 0);
+}
+
+// bench-engine --c: the exported C timed against the engine in the same run (export_c/benchmark).
+// Timings are reported, not tested; what is tested is that the C ran, agrees with the engine and
+// that the ratios are the ones the fields say they are.
+TEST_CASE("bench-engine --c: the exported C against the engine and fuzzylite", "[export][bench_engine]") {
+  auto r = run_fuzzynav({"bench-engine", "rulebases/rodic_mester.fll", "--c", "--json", "--n", "400"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto one = nlohmann::json::parse(r.out);
+  CHECK(one["c_ns_per_eval"].get<double>() > 0);
+  CHECK(one["c_native_ns_per_eval"].get<double>() > 0);
+  CHECK(one["c_speedup_vs_native"].get<double>() ==
+        Approx(one["c_native_ns_per_eval"].get<double>() / one["c_ns_per_eval"].get<double>()));
+  CHECK(one["c_speedup_vs_fuzzylite"].get<double>() ==
+        Approx(one["speedup"].get<double>() * one["c_speedup_vs_native"].get<double>()));
+  // The outputs (range width ~1-3) as in the differential test: within 1e-12, NaN for NaN.
+  CHECK(one["c_max_abs_diff"].get<double>() <= 1e-12);
+  CHECK(one["c_nan_mismatches"].get<long>() == 0);
+  CHECK_FALSE(one["c_compiler"].get<std::string>().empty());
+
+  // Several files (a Function-term file, a chained one, a .fis): a record each and the summary.
+  r = run_fuzzynav({"bench-engine", "tests/corpus/fll/fuzzylite_ts_approximation.fll",
+                    "tests/corpus/fll/fuzzylite_mamdani_SimpleDimmerChained.fll",
+                    "tests/dsl/data/fis/sugeno_wtaver.fis", "--c", "--json", "--n", "300"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto many = nlohmann::json::parse(r.out);
+  REQUIRE(many["records"].size() == 3);
+  for (const auto& record : many["records"]) {
+    CHECK(record["c_ns_per_eval"].get<double>() > 0);
+    CHECK(record["c_max_abs_diff"].get<double>() <= 1e-12);
+  }
+  CHECK(many["c_min_speedup_vs_native"].get<double>() <= many["c_median_speedup_vs_native"].get<double>());
+  CHECK(many["c_nan_mismatches"].get<long>() == 0);
+
+  // Without --c nothing of it.
+  r = run_fuzzynav({"bench-engine", "rulebases/rodic_mester.fll", "--json", "--n", "200"});
+  REQUIRE(r.exit_code == 0);
+  CHECK_FALSE(nlohmann::json::parse(r.out).contains("c_ns_per_eval"));
+  // The text form names the C line.
+  r = run_fuzzynav({"bench-engine", "rulebases/rodic_mester.fll", "--c", "--n", "200"});
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("exported C:") != std::string::npos);
 }
