@@ -521,6 +521,24 @@ class Compiler {
         spec.combine_by_term = true;
         spec.combined_implication = implication;
         spec.planned_combine = output_values_.empty();
+        for (std::size_t t = 0; t < spec.terms.size(); ++t) {
+          std::size_t first = spec.padded, last = 0;  // the nonzero samples [first, last)
+          for (const std::vector<double>* rows : {&spec.samples, &spec.samples_right}) {
+            if (rows->empty()) continue;
+            const double* row = rows->data() + t * spec.padded;
+            for (std::size_t i = 0; i < spec.padded; ++i)
+              if (row[i] != 0.0) {
+                first = std::min(first, i);
+                last = std::max(last, i + 1);
+              }
+          }
+          if (first >= last) first = last = 0;
+          const std::size_t begin = first / detail::kLanes * detail::kLanes;
+          const std::size_t end =
+              std::min(spec.padded, (last + detail::kLanes - 1) / detail::kLanes * detail::kLanes);
+          spec.support.push_back(begin);
+          spec.support.push_back(std::max(begin, end));
+        }
       }
     }
   }

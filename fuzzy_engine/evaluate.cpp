@@ -65,13 +65,18 @@ static_assert(kLanes == 16 && detail::kPad == 4, "the kernel processes four Doub
 __attribute__((always_inline)) inline void clip_and_sum(bool product, double* __restrict aggregated,
                                                         const double* const* __restrict rows,
                                                         const double* __restrict degrees, std::size_t count,
-                                                        std::size_t padded, const double* __restrict x,
+                                                        std::size_t padded, std::size_t begin,
+                                                        std::size_t end, const double* __restrict x,
                                                         double& weighted_sum, double& sum) noexcept {
+  // Outside [begin, end) every activated row is 0: the aggregated set is 0 there and adds
+  // nothing to the sums (blocks keep their lanes: begin is a multiple of kLanes).
+  std::fill(aggregated, aggregated + begin, 0.0);
+  std::fill(aggregated + end, aggregated + padded, 0.0);
   const Double4 zero = {0.0, 0.0, 0.0, 0.0};
   Double4 num0 = zero, num1 = zero, num2 = zero, num3 = zero;
   Double4 den0 = zero, den1 = zero, den2 = zero, den3 = zero;
-  std::size_t c = 0;
-  for (; c + kLanes <= padded; c += kLanes) {
+  std::size_t c = begin;
+  for (; c + kLanes <= end; c += kLanes) {
     Double4 v0 = zero, v1 = zero, v2 = zero, v3 = zero;
     for (std::size_t k = 0; k < count; ++k) {
       const double* row = rows[k] + c;
@@ -107,7 +112,7 @@ __attribute__((always_inline)) inline void clip_and_sum(bool product, double* __
     den2 += v2;
     den3 += v3;
   }
-  for (; c < padded; c += 4) {  // the rest, 4 samples at a time (padded is a multiple of 4)
+  for (; c < end; c += 4) {  // the rest, 4 samples at a time (end is padded or a multiple of kLanes)
     Double4 v0 = zero;
     for (std::size_t k = 0; k < count; ++k) {
       const double degree = degrees[k];
@@ -129,15 +134,16 @@ __attribute__((always_inline)) inline void clip_and_sum(bool product, double* __
 
 FUZZYNAV_KERNEL
 void clip_min_and_sum(double* aggregated, const double* const* rows, const double* degrees, std::size_t count,
-                      std::size_t padded, const double* x, double& weighted_sum, double& sum) noexcept {
-  clip_and_sum(false, aggregated, rows, degrees, count, padded, x, weighted_sum, sum);
+                      std::size_t padded, std::size_t begin, std::size_t end, const double* x,
+                      double& weighted_sum, double& sum) noexcept {
+  clip_and_sum(false, aggregated, rows, degrees, count, padded, begin, end, x, weighted_sum, sum);
 }
 
 FUZZYNAV_KERNEL
 void clip_product_and_sum(double* aggregated, const double* const* rows, const double* degrees,
-                          std::size_t count, std::size_t padded, const double* x, double& weighted_sum,
-                          double& sum) noexcept {
-  clip_and_sum(true, aggregated, rows, degrees, count, padded, x, weighted_sum, sum);
+                          std::size_t count, std::size_t padded, std::size_t begin, std::size_t end,
+                          const double* x, double& weighted_sum, double& sum) noexcept {
+  clip_and_sum(true, aggregated, rows, degrees, count, padded, begin, end, x, weighted_sum, sum);
 }
 
 // The Centroid's sums of y[i] * x[i] and y[i] over i < n, as 16 partial sums: one running sum
@@ -877,17 +883,22 @@ class Evaluation {
       // The activated terms' sample rows and degrees, compacted for the kernel.
       const double** fired_rows = fired_rows_;
       double* fired_degree = combined + terms;
+      // The samples where some activated row is not 0 (out.support: per term, in whole blocks).
+      std::size_t begin = out.padded, end = 0;
       for (std::size_t t = 0; t < terms; ++t)
         if (combined[t] != -kInf) {
           fired_rows[fired_count] = samples + t * out.padded;
           fired_degree[fired_count++] = combined[t];
+          begin = std::min(begin, out.support[2 * t]);
+          end = std::max(end, out.support[2 * t + 1]);
         }
+      if (begin >= end) begin = end = 0;
       if (product) {
-        clip_product_and_sum(aggregated, fired_rows, fired_degree, fired_count, out.padded, out.x.data(),
-                             weighted_sum, sum);
+        clip_product_and_sum(aggregated, fired_rows, fired_degree, fired_count, out.padded, begin, end,
+                             out.x.data(), weighted_sum, sum);
       } else {
-        clip_min_and_sum(aggregated, fired_rows, fired_degree, fired_count, out.padded, out.x.data(),
-                         weighted_sum, sum);
+        clip_min_and_sum(aggregated, fired_rows, fired_degree, fired_count, out.padded, begin, end,
+                         out.x.data(), weighted_sum, sum);
       }
       have_sums = true;
       return;

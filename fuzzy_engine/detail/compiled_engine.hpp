@@ -200,6 +200,9 @@ struct OutputSpec {
   // combine_by_term in an engine without chained inference: the rules write the per-term
   // degrees directly (no activation lists; a trace still goes through the lists).
   bool planned_combine = false;
+  // combine_by_term: per term [begin, end) of the samples outside which its rows (left and, for
+  // the Bisector, right) are 0; begin a multiple of kLanes, end one or `padded`.
+  std::vector<std::size_t> support;
 
   // Weighted defuzzifier without Function terms, in an engine without chained inference: the
   // rules add each activation's w * z and w to two running sums (in activation order, as
