@@ -182,9 +182,10 @@ int run_bench(const BenchOptions& options) {
       try {
         f.c = export_c::benchmark_exported_c(*rulebase->model, c_options);
       } catch (const std::exception& e) {
+        // The file keeps its native and fuzzylite figures (and its place in the medians); only
+        // its C columns stay empty, and the exit status says something failed.
         std::cerr << "fuzzynav bench-engine: error: " << file << ": --c: " << e.what() << "\n";
         failed = true;
-        continue;
       }
     }
     if (several && !options.json) {
@@ -241,7 +242,7 @@ int run_bench(const BenchOptions& options) {
   std::map<std::string, double> min_by_kind;
   double max_abs_diff = 0.0, c_max_abs_diff = 0.0;
   long nan_mismatches = 0, c_nan_mismatches = 0;
-  std::vector<double> c_vs_fuzzylite, c_vs_native;  // --c: every record has its C timing
+  std::vector<double> c_vs_fuzzylite, c_vs_native;  // --c: the records whose export was timed
   for (const FileRecord& f : records) {
     if (f.c) {
       c_vs_fuzzylite.push_back(f.c_speedup_vs_fuzzylite());
@@ -267,7 +268,7 @@ int run_bench(const BenchOptions& options) {
     doc["min_speedup_by_kind"] = min_by_kind;
     doc["max_abs_diff"] = max_abs_diff;
     doc["nan_mismatches"] = nan_mismatches;
-    if (options.c) {
+    if (options.c && !c_vs_fuzzylite.empty()) {
       doc["c_median_speedup_vs_fuzzylite"] = median(c_vs_fuzzylite);
       doc["c_min_speedup_vs_fuzzylite"] = *std::min_element(c_vs_fuzzylite.begin(), c_vs_fuzzylite.end());
       doc["c_median_speedup_vs_native"] = median(c_vs_native);
@@ -282,7 +283,7 @@ int run_bench(const BenchOptions& options) {
     for (const auto& [kind, value] : min_by_kind) std::printf("; %s minimum %.1f", kind.c_str(), value);
     std::printf("\nmax_abs_diff over the compared files: %.3g (NaN mismatches: %ld)\n", max_abs_diff,
                 nan_mismatches);
-    if (options.c)
+    if (options.c && !c_vs_fuzzylite.empty())
       std::printf(
           "exported C: median %.1fx fuzzylite (minimum %.1fx), median %.2fx native (minimum %.2fx); "
           "max abs diff vs native %.3g (NaN mismatches: %ld)\n",

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <exception>
 #include <fstream>
@@ -11,7 +12,10 @@
 #include <ostream>
 #include <sstream>
 #include <system_error>
+#include <utility>
+#include <vector>
 
+#include "common/csv.hpp"
 #include "experiment/prepared_run.hpp"
 #include "experiment/trace_text.hpp"
 #include "sim/run.hpp"
@@ -45,6 +49,51 @@ std::string format(const char* pattern, double value) {
 
 nlohmann::ordered_json number_or_null(double value) {
   return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);
+}
+
+}  // namespace
+
+namespace {
+
+// Where the repeat and RUN_DIR/trace.csv disagree at the step `time` (a rulebase input the
+// trace has a column for), as "NAME: trace.csv A, repeated B"; empty when they
+// agree, when there is no trace.csv, or when it has no row at that time (a run written with
+// --trace-every > 1 records some steps only). trace.csv writes 10 significant digits, so a
+// difference beyond 1e-7 relative (and 1e-9 absolute) is a different run, not rounding.
+std::string trace_mismatch(const std::filesystem::path& directory, double time,
+                           const std::vector<std::pair<std::string, double>>& values) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(directory / "trace.csv", error)) return {};
+  const common::CsvFile csv =
+      common::read_csv_file(directory / "trace.csv", common::kMaxCsvFileBytes, "trace.csv");
+  if (!csv.ok() || csv.rows.size() < 2) return {};
+  const auto& header = csv.rows.front().cells;
+  std::size_t time_column = header.size();
+  for (std::size_t c = 0; c < header.size(); ++c)
+    if (header[c].text == "t") time_column = c;
+  if (time_column == header.size()) return {};
+  const auto number = [](const std::string& text) -> std::optional<double> {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0') return std::nullopt;
+    return v;
+  };
+  for (std::size_t r = 1; r < csv.rows.size(); ++r) {
+    const auto& cells = csv.rows[r].cells;
+    if (cells.size() != header.size()) continue;
+    const std::optional<double> t = number(cells[time_column].text);
+    if (!t || std::fabs(*t - time) > 1e-6) continue;
+    for (const auto& [name, value] : values)
+      for (std::size_t c = 0; c < header.size(); ++c) {
+        if (header[c].text != name) continue;
+        const std::optional<double> recorded = number(cells[c].text);
+        if (!recorded || !std::isfinite(*recorded) || !std::isfinite(value)) continue;
+        if (std::fabs(*recorded - value) > 1e-9 + 1e-7 * std::fabs(*recorded))
+          return name + ": trace.csv " + cells[c].text + ", repeated " + shortest_number(value);
+      }
+    return {};
+  }
+  return {};
 }
 
 }  // namespace
@@ -119,6 +168,22 @@ std::optional<Explanation> explain_run(const std::filesystem::path& directory, d
   } catch (const std::exception& e) {
     err << x.rulebase << ": error: " << e.what() << "\n";
     return std::nullopt;
+  }
+  {
+    // The repeat stands for the run only if it retraces it: a rulebase, vehicle or scenario file
+    // edited since RUN_DIR was written (or a directory moved away from its files) gives another.
+    // The rulebase inputs only: trace.csv's x, y are the true pose, the navigator's is localised.
+    std::vector<std::pair<std::string, double>> values;
+    for (std::size_t i = 0; i < x.model.inputs.size(); ++i)
+      values.emplace_back(x.model.inputs[i].name, x.inputs[i]);
+    const std::string mismatch = trace_mismatch(directory, x.time, values);
+    if (!mismatch.empty()) {
+      err << dir << ": error: repeating the run does not retrace " << (directory / "trace.csv").string()
+          << " at " << shortest_number(x.time) << " s (" << mismatch
+          << "): a file the run used (rulebase, navigator, vehicle, scenario) changed since the run was "
+             "written; run it again\n";
+      return std::nullopt;
+    }
   }
   x.mode = state.mode();
   x.goal = state.goal();

@@ -9,7 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
+#include <cstring>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -78,12 +78,14 @@ std::string slurp(const fs::path& file, std::size_t limit) {
 // A scratch directory of its own, removed with everything in it.
 struct Scratch {
   fs::path dir;
+  // mkdtemp: a fresh directory only this process can use (mode 0700, a name no one could have
+  // taken before), so nobody else can place or swap the library that is compiled and loaded.
   Scratch() {
-    static std::atomic<unsigned> counter{0};
-    dir = fs::temp_directory_path() /
-          ("fuzzynav_bench_c_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    std::string pattern = (fs::temp_directory_path() / "fuzzynav_bench_c_XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr)
+      throw CBenchmarkError("cannot create a scratch directory in " + fs::temp_directory_path().string() +
+                            ": " + std::strerror(errno));
+    dir = pattern;
   }
   ~Scratch() {
     std::error_code ignored;

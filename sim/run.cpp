@@ -399,7 +399,10 @@ struct Simulation::Impl {
       const bool control_step = k % control_every == 0;
 
       if (navigation_step) {
-        if (t > options.stop_at) {
+        // Half a physics step of slack: k * dt lands just above the decimal time of many
+        // steps (0.35 is step 350 at 0.350000000000000033), and T written as trace.csv prints a
+        // step's time must select that step, not the one before.
+        if (t > options.stop_at + 0.5 * dt) {
           end = EndReason::Stopped;
           break;
         }

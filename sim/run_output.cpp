@@ -255,6 +255,11 @@ void write_run_outputs(const std::filesystem::path& directory, const Scenario& r
   if (navigator) write_file_atomic(directory / "navigator.json", navigator_text);
   write_file_atomic(directory / "scenario.json", scenario);
   write_file_atomic(directory / "metrics.json", metrics);
+  // A map.json left by an earlier run with a map would sit beside metrics it does not belong to.
+  if (!result.map) {
+    std::error_code ignored;
+    std::filesystem::remove(directory / "map.json", ignored);
+  }
 }
 
 }  // namespace fuzzynav::sim

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <vector>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -74,6 +75,28 @@ std::map<std::string, std::pair<std::uintmax_t, std::filesystem::file_time_type>
 }
 
 }  // namespace
+
+TEST_CASE("explain --at a time as trace.csv prints it selects that very step", "[cli][explain]") {
+  const auto dir = planned_run();
+  const Csv trace = read_csv(dir / "trace.csv");
+  REQUIRE(trace.rows.size() > 100);
+  // Step times are k * dt, which often lands just above the decimal time trace.csv prints
+  // (0.35 is 0.350000000000000033 as 350 * 0.001): the printed time must still select its row.
+  // Every 37th row, and the last one (the run's end).
+  std::vector<std::size_t> picks;
+  for (std::size_t i = 1; i < trace.rows.size(); i += 37) picks.push_back(i);
+  picks.push_back(trace.rows.size() - 1);
+  for (const std::size_t i : picks) {
+    const std::string printed = trace.rows[i][trace.column("t")];
+    INFO("row " << i << ", t = " << printed);
+    const auto r = run_fuzzynav({"explain", dir.string(), "--at", printed, "--json"});
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const nlohmann::json x = nlohmann::json::parse(r.out);
+    // trace.csv writes 10 significant digits: the step's time agrees to that.
+    CHECK(x["time"].get<double>() == Approx(std::stod(printed)).margin(1e-9));
+  }
+}
 
 TEST_CASE("explain --json: the step at or before T, as trace.csv recorded it", "[cli][explain]") {
   const auto dir = planned_run();
@@ -158,6 +181,38 @@ TEST_CASE("explain prints the pose, the features, the rule trace and the sub-goa
   const std::size_t rules = e.out.find("rules (degree");
   REQUIRE(rules != std::string::npos);
   CHECK(r.out.find(e.out.substr(rules)) != std::string::npos);
+}
+
+TEST_CASE("explain refuses a repeat that does not retrace trace.csv", "[cli][explain]") {
+  // As if the rulebase had been edited after the run: the recorded course at one step no longer
+  // matches what the repeat computes there.
+  const auto dir = planned_run();
+  const Csv trace = read_csv(dir / "trace.csv");
+  const std::size_t row = trace.rows.size() / 3, course = trace.column("course");
+  const std::string printed = trace.rows[row][course];
+  std::ifstream in(dir / "trace.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  in.close();
+  std::vector<std::string> cells = split(lines[row + 1]);
+  cells[course] = std::to_string(std::stod(printed) + 0.25);
+  std::string edited;
+  for (std::size_t i = 0; i < cells.size(); ++i) edited += (i ? "," : "") + cells[i];
+  lines[row + 1] = edited;
+  {
+    std::ofstream out(dir / "trace.csv", std::ios::trunc);
+    for (const std::string& line : lines) out << line << "\n";
+  }
+  const std::string t = trace.rows[row][trace.column("t")];
+  const auto r = run_fuzzynav({"explain", dir.string(), "--at", t});
+  CHECK(r.exit_code == 1);
+  CHECK(r.out.empty());
+  CHECK(r.err.find("does not retrace") != std::string::npos);
+  CHECK(r.err.find("course: trace.csv") != std::string::npos);
+  // Another step, untouched, is still explained.
+  const auto other = run_fuzzynav({"explain", dir.string(), "--at", trace.rows[row / 2][trace.column("t")]});
+  INFO(other.err);
+  CHECK(other.exit_code == 0);
 }
 
 TEST_CASE("explain refuses bad input and writes nothing", "[cli][explain]") {

@@ -61,7 +61,8 @@ TEST_CASE("run: a planned run writes map.json and draws its cells, path and sub-
   const auto map = nlohmann::json::parse(read(dir / "map.json"));
   const int width = map["width"].get<int>(), height = map["height"].get<int>();
   const auto& occupied = map["occupied"];
-  // The U-trap's walls are seen: hundreds of 0.1 m cells (its walls are 20 m long or more).
+  // The U-trap's walls are seen: hundreds of cells (planned.json's are 0.2 m; the walls are 20 m
+  // long or more).
   CHECK(occupied.size() > 100);
   CHECK(map["known_cells"].get<long>() > static_cast<long>(occupied.size()));
   long previous = -1;
@@ -91,6 +92,9 @@ TEST_CASE("run: a planned run writes map.json and draws its cells, path and sub-
 
 TEST_CASE("run: the paper navigator writes no map.json and draws no layer", "[cli][run][report]") {
   const fs::path dir = fresh_directory("run_report", "paper");
+  // A map.json an earlier planned run left in DIR: removed, it is not this run's.
+  std::ofstream(dir / "map.json") << "{}";
+  REQUIRE(fs::exists(dir / "map.json"));
   const auto r = run_fuzzynav({"run", kUTrap, "--out", dir.string()});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
