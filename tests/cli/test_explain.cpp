@@ -82,11 +82,9 @@ TEST_CASE("explain --at a time as trace.csv prints it selects that very step", "
   REQUIRE(trace.rows.size() > 100);
   // Step times are k * dt, which often lands just above the decimal time trace.csv prints
   // (0.35 is 0.350000000000000033 as 350 * 0.001): the printed time must still select its row.
-  // Every 37th row, and the last one (the run's end).
-  std::vector<std::size_t> picks;
-  for (std::size_t i = 1; i < trace.rows.size(); i += 37) picks.push_back(i);
-  picks.push_back(trace.rows.size() - 1);
-  for (const std::size_t i : picks) {
+  // Every 37th row (navigation steps: the S-bend traces every one; the last row is the run's
+  // final state, not a navigation step, and is checked below).
+  for (std::size_t i = 1; i + 1 < trace.rows.size(); i += 37) {
     const std::string printed = trace.rows[i][trace.column("t")];
     INFO("row " << i << ", t = " << printed);
     const auto r = run_fuzzynav({"explain", dir.string(), "--at", printed, "--json"});
@@ -96,6 +94,14 @@ TEST_CASE("explain --at a time as trace.csv prints it selects that very step", "
     // trace.csv writes 10 significant digits: the step's time agrees to that.
     CHECK(x["time"].get<double>() == Approx(std::stod(printed)).margin(1e-9));
   }
+  // The run's end as trace.csv prints it: the last navigation step, within one period (50 ms).
+  const std::string end = trace.rows.back()[trace.column("t")];
+  const auto r = run_fuzzynav({"explain", dir.string(), "--at", end, "--json"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const double step = nlohmann::json::parse(r.out)["time"].get<double>();
+  CHECK(step <= std::stod(end) + 1e-9);
+  CHECK(step > std::stod(end) - 0.05 - 1e-9);
 }
 
 TEST_CASE("explain --json: the step at or before T, as trace.csv recorded it", "[cli][explain]") {
