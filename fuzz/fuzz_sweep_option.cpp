@@ -41,8 +41,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       check_sweep_options(options);
       FUZZ_CHECK(false);  // the same pointers twice
     } catch (const UsageError&) {}
-    const std::vector<std::vector<std::size_t>> grid = sweep_grid(std::vector<SweepOption>{options.front()});
-    FUZZ_CHECK(grid.size() == options.front().list.values.size());
+    // One option may list the same pointer twice ("P,P=..."): refused as moved twice.
+    try {
+      const std::vector<std::vector<std::size_t>> grid =
+          sweep_grid(std::vector<SweepOption>{options.front()});
+      FUZZ_CHECK(grid.size() == options.front().list.values.size());
+    } catch (const UsageError& e) {
+      FUZZ_CHECK(std::string(e.what()).find("is moved by two options (or twice)") != std::string::npos);
+    }
   }
   std::string reason;
   if (const auto record = parse_run_record(text, reason)) {
