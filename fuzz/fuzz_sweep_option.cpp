@@ -41,13 +41,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       check_sweep_options(options);
       FUZZ_CHECK(false);  // the same pointers twice
     } catch (const UsageError&) {}
-    // One option may list the same pointer twice ("P,P=..."): refused as moved twice.
+    // One option may list the same pointer twice ("P,P=..."): refused with a message that names
+    // its flag, as `fuzzynav sweep` refuses it (exit 2). (Only the message's start is checked: a
+    // pointer with a NUL byte ends e.what() early.)
     try {
       const std::vector<std::vector<std::size_t>> grid =
           sweep_grid(std::vector<SweepOption>{options.front()});
       FUZZ_CHECK(grid.size() == options.front().list.values.size());
     } catch (const UsageError& e) {
-      FUZZ_CHECK(std::string(e.what()).find("is moved by two options (or twice)") != std::string::npos);
+      FUZZ_CHECK(std::string(e.what()).rfind(options.front().flag() + ": ", 0) == 0);
     }
   }
   std::string reason;
