@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
@@ -72,6 +73,13 @@ std::string trace_mismatch(const std::filesystem::path& directory, double time,
   for (std::size_t c = 0; c < header.size(); ++c)
     if (header[c].text == "t") time_column = c;
   if (time_column == header.size()) return {};
+  // The rulebase inputs' columns follow the vehicle's, which end with fz_left (sim/run_output.cpp
+  // trace_columns); looking only there, an input named like a vehicle column ("speed") or a
+  // later one ("mu") is compared with its own column.
+  std::size_t first_input = header.size();
+  for (std::size_t c = 0; c < header.size(); ++c)
+    if (header[c].text == "fz_left") first_input = c + 1;
+  const std::size_t last_input = std::min(header.size(), first_input + values.size());
   const auto number = [](const std::string& text) -> std::optional<double> {
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
@@ -84,7 +92,7 @@ std::string trace_mismatch(const std::filesystem::path& directory, double time,
     const std::optional<double> t = number(cells[time_column].text);
     if (!t || std::fabs(*t - time) > 1e-6) continue;
     for (const auto& [name, value] : values)
-      for (std::size_t c = 0; c < header.size(); ++c) {
+      for (std::size_t c = first_input; c < last_input; ++c) {
         if (header[c].text != name) continue;
         const std::optional<double> recorded = number(cells[c].text);
         if (!recorded || !std::isfinite(*recorded) || !std::isfinite(value)) continue;
